@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.22)
+project(railcar VERSION 0.1.0 LANGUAGES CXX)
+
+# Freight-car dynamics simulator: the 27-DOF box car of the 1977 IIT/DOT report.
+# Dependencies come from Debian 12 packages only (tools/install-deps.sh).
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Threads REQUIRED)
+
+# ---- the model library: everything in src/ except the program's entry point
+file(GLOB_RECURSE RAILCAR_LIB_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
+list(FILTER RAILCAR_LIB_SOURCES EXCLUDE REGEX ".*/src/app/main\\.cpp$")
+add_library(railcar_core STATIC ${RAILCAR_LIB_SOURCES})
+target_include_directories(railcar_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(railcar_core PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads)
+target_compile_options(railcar_core PRIVATE -Wall -Wextra -Wpedantic)
+target_compile_definitions(railcar_core PUBLIC
+  RAILCAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  RAILCAR_VERSION="${PROJECT_VERSION}")
+
+# ---- the command-line program
+add_executable(railcar ${PROJECT_SOURCE_DIR}/src/app/main.cpp)
+target_link_libraries(railcar PRIVATE railcar_core)
+target_compile_options(railcar PRIVATE -Wall -Wextra)
+
+# ---- tests (GoogleTest) and benchmarks (Google Benchmark, not run by ctest)
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,44 @@
+#pragma once
+// The interface every dynamics engine implements (closed-form model now; the
+// Simbody model later), so that runs, channels and summaries are engine-agnostic.
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "scenario/Scenario.h"
+
+namespace railcar {
+
+class Engine {
+ public:
+  virtual ~Engine() = default;
+  virtual std::string name() const = 0;
+
+  /// Number of generalized coordinates n (27 for the paper's model).
+  virtual int numCoordinates() const = 0;
+
+  /// Size of the integrated state y = [q; qdot; extra], where the extra entries
+  /// accumulate energy bookkeeping (dissipated energy, work of the inputs).
+  virtual int stateSize() const = 0;
+
+  /// Static equilibrium coordinates q (qdot = 0) with the rail inputs frozen
+  /// at time t. Throws railcar::Error if it does not converge.
+  virtual Eigen::VectorXd staticEquilibrium(double t) = 0;
+
+  /// Full initial state y for coordinates q at rest (qdot = 0, extras = 0).
+  virtual Eigen::VectorXd stateAtRest(const Eigen::VectorXd& q) const = 0;
+
+  /// ydot = f(t, y). Throws railcar::Error on a non-finite result.
+  virtual void derivative(double t, const Eigen::VectorXd& y, Eigen::VectorXd& ydot) = 0;
+
+  /// Names of the output channels, units in every name (docs/model.md "Output channels").
+  virtual const std::vector<std::string>& channelNames() const = 0;
+
+  /// Values of the output channels at (t, y), in the order of channelNames().
+  virtual void channels(double t, const Eigen::VectorXd& y, std::vector<double>& values) = 0;
+
+  /// Number of calls to derivative() so far (cost measure for benchmarks).
+  virtual long evaluationCount() const = 0;
+};
+
+}  // namespace railcar

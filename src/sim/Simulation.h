@@ -1,0 +1,44 @@
+#pragma once
+// Runs an engine through a scenario and samples its channels.
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "model/VehicleParameters.h"
+#include "output/TimeSeries.h"
+#include "scenario/Scenario.h"
+#include "sim/Engine.h"
+
+namespace railcar {
+
+enum class IntegratorKind { RK4, DormandPrince45 };
+
+struct IntegratorOptions {
+  IntegratorKind kind = IntegratorKind::DormandPrince45;
+  double rk4_step_s = 1.0e-4;          // fixed step of RK4 (docs/numerics.md)
+  double relative_tolerance = 1.0e-7;  // adaptive method (docs/numerics.md)
+  double absolute_tolerance = 1.0e-9;  // in the state's units (in, rad, in/s, rad/s)
+};
+
+/// Called now and then with the fraction done (0..1) and the simulated time.
+using ProgressCallback = std::function<void(double fraction, double time_s)>;
+
+struct RunResult {
+  TimeSeries series;
+  Eigen::VectorXd initial_state;       // [q; qdot] at t = 0 (the solved equilibrium)
+  long evaluations = 0;                // derivative() calls during the run
+  double wall_time_s = 0.0;
+};
+
+/// Builds the engine named `engine_name` ("closedform") for a vehicle and scenario.
+/// Throws railcar::Error for an unknown engine.
+std::unique_ptr<Engine> makeEngine(const std::string& engine_name, const VehicleParameters& vehicle,
+                                   const Scenario& scenario);
+
+/// Integrates from the scenario's initial equilibrium to scenario.duration_s and
+/// samples every scenario.output_interval_s. Throws railcar::Error if the run
+/// diverges (non-finite state) or the integrator fails; never returns NaN data.
+RunResult simulate(Engine& engine, const Scenario& scenario, const IntegratorOptions& options,
+                   const ProgressCallback& progress = {});
+
+}  // namespace railcar

@@ -1,0 +1,27 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# tests/ mirrors src/: one folder per src/ folder.
+file(GLOB_RECURSE RAILCAR_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(railcar_tests ${RAILCAR_TEST_SOURCES})
+target_link_libraries(railcar_tests PRIVATE railcar_core GTest::gtest GTest::gtest_main)
+target_include_directories(railcar_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(railcar_tests PRIVATE
+  RAILCAR_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  RAILCAR_BINARY="$<TARGET_FILE:railcar>")
+add_dependencies(railcar_tests railcar)
+gtest_discover_tests(railcar_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+
+# The generated closed-form code must match what the committed generator produces.
+find_package(Python3 COMPONENTS Interpreter)
+add_test(NAME closedform_generated_code_is_up_to_date
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/derive_closedform.py --check
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# Benchmarks: built, not run by ctest (speed is measured, never asserted).
+find_package(benchmark REQUIRED)
+file(GLOB RAILCAR_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/*.cpp)
+if(RAILCAR_BENCH_SOURCES)
+  add_executable(railcar_benchmarks ${RAILCAR_BENCH_SOURCES})
+  target_link_libraries(railcar_benchmarks PRIVATE railcar_core benchmark::benchmark benchmark::benchmark_main)
+endif()

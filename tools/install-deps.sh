@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages railcar needs, only those that are missing.
+# Every dependency of the project is listed here and nowhere else.
+set -euo pipefail
+PACKAGES=(
+  cmake g++ make pkg-config
+  libeigen3-dev        # Eigen 3.4: dense linear algebra (mass matrix solves, Newton)
+  libyaml-cpp-dev      # yaml-cpp 0.7: vehicle and scenario files
+  libcli11-dev         # CLI11 2.1: command line
+  nlohmann-json3-dev   # nlohmann/json 3.11: summary.json and --json outputs
+  libgtest-dev         # GoogleTest: test suite
+  libbenchmark-dev     # Google Benchmark: wall time per simulated second
+  python3 python3-sympy  # closed-form generator (tools/derive_closedform.py) and its up-to-date test
+)
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#PACKAGES[@]} packages present"
+  exit 0
+fi
+echo "install-deps: installing ${missing[*]}"
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+$SUDO apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
