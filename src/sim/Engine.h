@@ -21,9 +21,13 @@ class Engine {
   /// accumulate energy bookkeeping (dissipated energy, work of the inputs).
   virtual int stateSize() const = 0;
 
-  /// Static equilibrium coordinates q (qdot = 0) with the rail inputs frozen
-  /// at time t. Throws railcar::Error if it does not converge.
-  virtual Eigen::VectorXd staticEquilibrium(double t) = 0;
+  /// Rail and coupler inputs the engine applies at time t.
+  virtual RailInputs railInputs(double t) const = 0;
+
+  /// Static equilibrium coordinates q (qdot = 0) with the inputs frozen at
+  /// `inputs` (RailInputs{} = level track). Throws railcar::Error if it does
+  /// not converge.
+  virtual Eigen::VectorXd staticEquilibrium(const RailInputs& inputs) = 0;
 
   /// Full initial state y for coordinates q at rest (qdot = 0, extras = 0).
   virtual Eigen::VectorXd stateAtRest(const Eigen::VectorXd& q) const = 0;

@@ -1,0 +1,305 @@
+#include "app/Cli.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "closedform/ClosedFormModel.h"
+#include "core/Error.h"
+#include "model/VehicleLoader.h"
+#include "output/Channels.h"
+#include "output/CsvWriter.h"
+#include "output/Summary.h"
+#include "scenario/ScenarioLoader.h"
+#include "sim/Simulation.h"
+
+namespace railcar::app {
+
+namespace {
+
+/// Options shared by the commands that build a vehicle and a scenario.
+struct ModelOptions {
+  std::string vehicle;                 // empty: models/boxcar70.yaml
+  std::string scenario = "rocking";
+  std::optional<double> speed_mph;
+  std::optional<double> duration_s;
+  std::string freight_location;        // empty: the scenario's
+  std::string engine = "closedform";
+  std::string damping;                 // empty: the vehicle file's
+};
+
+void addModelOptions(CLI::App* cmd, ModelOptions& o, bool with_run_options) {
+  cmd->add_option("--vehicle", o.vehicle, "vehicle file (default: models/boxcar70.yaml)");
+  cmd->add_option("--scenario", o.scenario,
+                  "scenario name in models/scenarios (rocking, bounce) or a scenario file")
+      ->capture_default_str();
+  if (with_run_options) {
+    cmd->add_option("--speed-mph", o.speed_mph, "car speed, mph (default: the scenario's)");
+    cmd->add_option("--duration-s", o.duration_s, "simulated time, s (default: the scenario's)");
+  }
+  cmd->add_option("--freight-location", o.freight_location,
+                  "freight element on the car body: cg | roof | front_floor (default: the scenario's)");
+  cmd->add_option("--engine", o.engine, "dynamics engine: closedform")
+      ->check(CLI::IsMember({"closedform"}))
+      ->capture_default_str();
+  cmd->add_option("--damping", o.damping,
+                  "truck damping: viscous (C-1 equivalent viscous) | coulomb (SGNFUN); "
+                  "default: the vehicle file's damping.model")
+      ->check(CLI::IsMember({"viscous", "coulomb"}));
+}
+
+struct Loaded {
+  VehicleParameters vehicle;
+  Scenario scenario;
+};
+
+Loaded load(const ModelOptions& o) {
+  Loaded l;
+  l.vehicle = loadVehicle(resolveVehiclePath(o.vehicle));
+  if (o.damping == "viscous") l.vehicle.damping.model = DampingModel::Viscous;
+  if (o.damping == "coulomb") l.vehicle.damping.model = DampingModel::Coulomb;
+  l.scenario = loadScenario(resolveScenarioPath(o.scenario), l.vehicle);
+  applyScenarioOverrides(l.scenario, o.speed_mph, o.duration_s, o.freight_location, l.vehicle);
+  return l;
+}
+
+const char* dampingName(DampingModel m) { return m == DampingModel::Coulomb ? "coulomb" : "viscous"; }
+
+/// Progress bar on stderr when it is a terminal.
+ProgressCallback terminalProgress(bool quiet) {
+  if (quiet || !isatty(STDERR_FILENO)) return {};
+  return [](double fraction, double t) {
+    const int width = 30;
+    const int filled = static_cast<int>(fraction * width + 0.5);
+    std::fprintf(stderr, "\r[%s%s] %3.0f%%  t = %7.3f s", std::string(filled, '#').c_str(),
+                 std::string(width - filled, '-').c_str(), 100.0 * fraction, t);
+    if (fraction >= 1.0) std::fprintf(stderr, "\n");
+    std::fflush(stderr);
+  };
+}
+
+struct IntegratorChoice {
+  std::string method = "dopri5";
+  double step_s = 1.0e-4;
+  double rtol = 1.0e-7;
+};
+
+void addIntegratorOptions(CLI::App* cmd, IntegratorChoice& c) {
+  cmd->add_option("--integrator", c.method,
+                  "rk4 (fixed step, the paper's RUNG) | dopri5 (adaptive Dormand-Prince 5(4))")
+      ->check(CLI::IsMember({"rk4", "dopri5"}))
+      ->capture_default_str();
+  cmd->add_option("--step-s", c.step_s, "RK4 step, s")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--rtol", c.rtol, "dopri5 relative tolerance (absolute = rtol/100 in in, rad)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+}
+
+IntegratorOptions integratorOptions(const IntegratorChoice& c) {
+  IntegratorOptions o;
+  o.kind = c.method == "rk4" ? IntegratorKind::RK4 : IntegratorKind::DormandPrince45;
+  o.rk4_step_s = c.step_s;
+  o.relative_tolerance = c.rtol;
+  o.absolute_tolerance = c.rtol * 1e-2;
+  return o;
+}
+
+// ------------------------------------------------------------------ run
+struct RunOptions {
+  ModelOptions model;
+  IntegratorChoice integrator;
+  std::string out;
+  bool quiet = false;
+};
+
+int runCommand(const RunOptions& o) {
+  Loaded l = load(o.model);
+  auto engine = makeEngine(o.model.engine, l.vehicle, l.scenario);
+  const IntegratorOptions io = integratorOptions(o.integrator);
+  const RunResult r = simulate(*engine, l.scenario, io, terminalProgress(o.quiet));
+  nlohmann::json summary = computeSummary(r.series);
+  nlohmann::json run = {
+      {"engine", engine->name()},
+      {"vehicle_file", l.vehicle.source_file},
+      {"scenario", l.scenario.name},
+      {"scenario_file", l.scenario.source_file},
+      {"speed_mph", l.scenario.speed_mph},
+      {"duration_s", l.scenario.duration_s},
+      {"damping", dampingName(l.vehicle.damping.model)},
+      {"freight_location", l.scenario.freight.name},
+      {"integrator", o.integrator.method},
+      {"force_evaluations", r.evaluations},
+      {"wall_time_s", r.wall_time_s}};
+  nlohmann::json doc = summary;
+  doc["run"] = run;
+
+  const std::string dir = o.out.empty() ? "out/" + l.scenario.name : o.out;
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw Error("--out: cannot create directory '" + dir + "': " + ec.message());
+  writeTimeSeriesCsv(r.series, dir + "/timeseries.csv");
+  writeTextFileAtomically(dir + "/summary.json", doc.dump(2) + "\n");
+
+  std::cout << "railcar run: " << l.scenario.name << " at " << l.scenario.speed_mph << " mph, "
+            << l.scenario.duration_s << " s, engine " << engine->name() << ", "
+            << dampingName(l.vehicle.damping.model) << " damping, freight at "
+            << l.scenario.freight.name << "\n\n"
+            << formatSummaryTable(summary) << "\n"
+            << "wrote " << dir << "/timeseries.csv (" << r.series.size() << " samples x "
+            << r.series.channelNames().size() + 1 << " columns) and " << dir << "/summary.json\n"
+            << std::fixed << std::setprecision(3) << "wall time " << r.wall_time_s << " s, "
+            << r.evaluations << " force evaluations\n";
+  return 0;
+}
+
+// ------------------------------------------------------------------ static
+struct StaticOptions {
+  ModelOptions model;
+  bool json = false;
+};
+
+int staticCommand(const StaticOptions& o) {
+  Loaded l = load(o.model);
+  auto engine = makeEngine(o.model.engine, l.vehicle, l.scenario);
+  // the paper's static state: level track (App. A origin convention: free-length positions)
+  const Eigen::VectorXd q = engine->staticEquilibrium(RailInputs{});
+  std::vector<double> ch;
+  engine->channels(0.0, engine->stateAtRest(q), ch);
+  const auto names = engine->channelNames();
+  auto value = [&](const std::string& n) {
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (names[i] == n) return ch[i];
+    throw Error("static: missing channel " + n);
+  };
+  nlohmann::json j;
+  j["engine"] = engine->name();
+  j["vehicle_file"] = l.vehicle.source_file;
+  j["freight_location"] = l.scenario.freight.name;
+  // vertical displacement of each body from its free-length position, in (negative = down)
+  j["carbody_z_in"] = value("carbody_vertical_in");
+  j["bolster_front_z_in"] = value("bolster_front_vertical_in");
+  j["bolster_rear_z_in"] = value("bolster_rear_vertical_in");
+  j["truck_front_z_in"] = value("truck_front_vertical_in");
+  j["truck_rear_z_in"] = value("truck_rear_vertical_in");
+  j["freight_z_in"] = value("freight_vertical_in");
+  j["carbody_roll_deg"] = value("carbody_roll_deg");
+  j["carbody_pitch_deg"] = value("carbody_pitch_deg");
+  // static side-bearing clearances: the deflection of the open side-bearing springs
+  if (auto* cf = dynamic_cast<closedform::ClosedFormModel*>(engine.get())) {
+    closedform::Evaluation ev;
+    const RailInputs level{};
+    cf->evaluate(0.0, q, Eigen::VectorXd::Zero(q.size()), ev, &level);
+    for (const char* n : {"sb_front_left", "sb_front_right", "sb_rear_left", "sb_rear_right"}) {
+      const std::string key = std::string("sidebearing_") + (n + 3) + "_clearance_in";
+      j[key] = ev.g[cf->elementIndex(n)];
+    }
+    j["sidebearing_free_length_gap_in"] = cf->freeLengthGap_in();
+  }
+  j["centerplate_front_lb"] = value("centerplate_front_lb");
+  j["centerplate_rear_lb"] = value("centerplate_rear_lb");
+  j["wheel_front_lead_left_lb"] = value("wheel_front_lead_left_lb");
+  j["spring_front_left_compression_in"] = value("spring_front_left_compression_in");
+  if (o.json) {
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << "static equilibrium on level track (" << engine->name()
+            << "), displacements from the free-length positions (App. A):\n";
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    std::ostringstream v;
+    if (it->is_number())
+      v << std::setprecision(8) << it->get<double>();
+    else
+      v << it->get<std::string>();
+    std::cout << "  " << std::left << std::setw(38) << it.key() << v.str() << "\n";
+  }
+  return 0;
+}
+
+// ------------------------------------------------------------------ bench
+struct BenchOptions {
+  ModelOptions model;
+  IntegratorChoice integrator;
+  int repeat = 3;
+};
+
+int benchCommand(const BenchOptions& o) {
+  Loaded l = load(o.model);
+  const IntegratorOptions io = integratorOptions(o.integrator);
+  double best = 1e300;
+  long evals = 0;
+  for (int i = 0; i < o.repeat; ++i) {
+    auto engine = makeEngine(o.model.engine, l.vehicle, l.scenario);
+    const RunResult r = simulate(*engine, l.scenario, io);
+    best = std::min(best, r.wall_time_s);
+    evals = r.evaluations;
+  }
+  nlohmann::json j = {{"engine", o.model.engine},
+                      {"scenario", l.scenario.name},
+                      {"speed_mph", l.scenario.speed_mph},
+                      {"duration_s", l.scenario.duration_s},
+                      {"damping", dampingName(l.vehicle.damping.model)},
+                      {"integrator", o.integrator.method},
+                      {"repeats", o.repeat},
+                      {"best_wall_time_s", best},
+                      {"wall_time_per_simulated_s", best / l.scenario.duration_s},
+                      {"force_evaluations", evals},
+                      {"force_evaluations_per_simulated_s", evals / l.scenario.duration_s}};
+  std::cout << j.dump(2) << "\n";
+  return 0;
+}
+
+}  // namespace
+
+int runCli(int argc, char** argv) {
+  CLI::App app{
+      "railcar: railroad freight-car dynamics (the 27-DOF box car of the 1977 IIT/DOT report).\n"
+      "Units: inch, pound-force, second. See docs/cli.md."};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("railcar ") + RAILCAR_VERSION);
+
+  RunOptions run;
+  auto* run_cmd = app.add_subcommand("run", "simulate a scenario; write DIR/timeseries.csv and DIR/summary.json");
+  addModelOptions(run_cmd, run.model, true);
+  addIntegratorOptions(run_cmd, run.integrator);
+  run_cmd->add_option("--out", run.out, "output directory (default: out/SCENARIO)");
+  run_cmd->add_flag("--quiet", run.quiet, "no progress bar");
+
+  StaticOptions st;
+  auto* static_cmd = app.add_subcommand("static", "print the static equilibrium (level track)");
+  addModelOptions(static_cmd, st.model, false);
+  static_cmd->add_flag("--json", st.json, "print JSON");
+
+  BenchOptions bench;
+  auto* bench_cmd = app.add_subcommand("bench", "wall time per simulated second of a scenario");
+  addModelOptions(bench_cmd, bench.model, true);
+  addIntegratorOptions(bench_cmd, bench.integrator);
+  bench_cmd->add_option("--repeat", bench.repeat, "runs; the best is reported")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    if (*run_cmd) return runCommand(run);
+    if (*static_cmd) return staticCommand(st);
+    if (*bench_cmd) return benchCommand(bench);
+  } catch (const std::exception& e) {
+    std::cerr << "railcar: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 1;
+}
+
+}  // namespace railcar::app

@@ -1,0 +1,368 @@
+#include "closedform/ClosedFormModel.h"
+
+#include <cmath>
+#include <Eigen/Cholesky>
+#include <Eigen/QR>
+
+#include "core/Error.h"
+#include "core/Units.h"
+#include "output/Channels.h"
+
+namespace railcar::closedform {
+
+namespace {
+
+// Coordinate indices (paper order q1..q27).
+enum Q : int {
+  X1 = 0, Y1, Z1, PSI1, PHI1, ALPHA1, Z2, PSI2, PHI2, ALPHA2, Z3, PSI3, PHI3, ALPHA3,
+  X4, Z4, PSI4, PHI4, ALPHA4, X5, Z5, PSI5, PHI5, ALPHA5, X6, Y6, Z6
+};
+
+bool isClearance(const std::string& name) {
+  return name.rfind("sb_", 0) == 0 || name.rfind("bottom_", 0) == 0 || name.rfind("gib_", 0) == 0;
+}
+
+std::array<double, generated::kNumInputs> packInputs(const RailInputs& in, bool rates) {
+  std::array<double, generated::kNumInputs> u{};
+  for (int i = 0; i < 8; ++i) {
+    u[i] = rates ? in.v_dot[i] : in.v[i];
+    u[8 + i] = rates ? in.r_dot[i] : in.r[i];
+  }
+  u[16] = rates ? in.coupler_dot_in_per_s : in.coupler_in;
+  return u;
+}
+
+}  // namespace
+
+ClosedFormModel::ClosedFormModel(const VehicleParameters& v, const Scenario& scenario,
+                                 const ClosedFormOptions& options)
+    : track_(scenario, v),
+      coulomb_velocity_in_per_s_(v.damping.coulomb_regularization_velocity_in_per_s),
+      channel_names_(channels::standardNames()) {
+  const double g = v.gravity_in_per_s2;
+  auto& s = sym_;
+  s.m1 = v.carbodyMass();
+  s.m2 = s.m3 = v.bolsterMass();
+  s.m4 = s.m5 = v.truckMass();
+  s.m6 = v.freightMass();
+  s.Ix1 = v.carbody.pitch_inertia_lb_in_s2;
+  s.Iy1 = v.carbody.roll_inertia_lb_in_s2;
+  s.Iz1 = v.carbody.yaw_inertia_lb_in_s2;
+  s.Ix2 = s.Ix3 = v.bolster.pitch_inertia_lb_in_s2;
+  s.Iy2 = s.Iy3 = v.bolster.roll_inertia_lb_in_s2;
+  s.Iz2 = s.Iz3 = v.bolster.yaw_inertia_lb_in_s2;
+  s.Ix4 = s.Ix5 = v.truck.pitch_inertia_lb_in_s2;
+  s.Iy4 = s.Iy5 = v.truck.roll_inertia_lb_in_s2;
+  s.Iz4 = s.Iz5 = v.truck.yaw_inertia_lb_in_s2;
+  s.r1 = v.carbody.cg_above_centerplate_in;
+  s.r2 = s.r3 = v.bolster.centerplate_above_cg_in;
+  s.r4 = s.r5 = v.truck.spring_seat_above_cg_in;
+  s.d1 = v.centerplateFromCg_in();
+  s.d2 = s.d3 = v.bolster.spring_longitudinal_offset_in;
+  s.d4 = s.d5 = v.truck.spring_longitudinal_offset_in;
+  s.e = v.centerplate.radius_in;
+  s.g1 = v.side_bearing.lateral_offset_in;
+  s.h2 = s.h3 = v.bolster.spring_lateral_offset_in;
+  s.H = v.truck.track_spring_lateral_offset_in;
+  s.Dax = v.axleHalfSpacing_in();
+  s.R = v.truck.cg_above_rail_in;
+  // The energies measure every coordinate from the free length of the springs, so the
+  // side-bearing GAP they need is the static clearance plus the static compression of the
+  // center-plate springs under the car body and freight, (W1 + W6) / (4 K1)
+  // (docs/model.md [choice 2]; the listing's GAP=.3273273 = 0.25 + 206000/(4*666000)).
+  s.GAP = v.side_bearing.static_clearance_in +
+          (v.carbody.weight_lb + v.freight.weight_lb) / (4.0 * v.centerplate.stiffness_lb_per_in);
+  s.GIB = v.suspension.gib_clearance_in;
+  s.TL = v.suspension.travel_to_solid_in;
+  s.fx = scenario.freight.lateral_in;
+  s.fy = scenario.freight.longitudinal_in;
+  s.fz = scenario.freight.vertical_in;
+  s.XM = v.output_points.roof_above_cg_in;
+  s.XN = v.output_points.floor_below_cg_in;
+  s.XL = v.output_points.end_from_cg_in;
+
+  weight_on_coordinate_lb_.fill(0.0);
+  weight_on_coordinate_lb_[Z1] = s.m1 * g;   // V_G = sum m_i g z_i (App. A)
+  weight_on_coordinate_lb_[Z2] = s.m2 * g;
+  weight_on_coordinate_lb_[Z3] = s.m3 * g;
+  weight_on_coordinate_lb_[Z4] = s.m4 * g;
+  weight_on_coordinate_lb_[Z5] = s.m5 * g;
+  weight_on_coordinate_lb_[Z6] = s.m6 * g;
+
+  buildElements(v, options.damping, scenario.speed_mph);
+}
+
+void ClosedFormModel::buildElements(const VehicleParameters& v, DampingModel damping,
+                                    double speed_mph) {
+  // Equivalent viscous coefficient of one wedge (C-1): C = 4 F / (pi omega A), omega = 2 pi f,
+  // with f the rail-joint passing frequency V/RL unless the vehicle file fixes it.
+  const auto& d = v.damping;
+  const double f_hz = d.equivalent_frequency_hz > 0.0
+                          ? d.equivalent_frequency_hz
+                          : speed_mph * units::kInPerSecPerMph / v.track.rail_length_in;
+  const double c_eq = 4.0 * d.wedge_friction_force_lb /
+                      (units::kPi * 2.0 * units::kPi * f_hz * d.equivalent_amplitude_in);
+  const bool coulomb = damping == DampingModel::Coulomb;
+  vertical_c_ = coulomb ? 0.0 : c_eq;
+  const double c_vert = coulomb ? 0.0 : c_eq;
+  const double f_vert = coulomb ? d.wedge_friction_force_lb : 0.0;
+
+  elements_.clear();
+  for (int k = 0; k < kNE; ++k) {
+    Element e;
+    e.name = generated::kElementNames[k];
+    e.paper_symbol = generated::kElementPaperSymbols[k];
+    e.law = isClearance(e.name) ? ElementLaw::Clearance : ElementLaw::Spring;
+    e.damping_lb_s_per_in = 0.0;
+    e.coulomb_force_lb = 0.0;
+    const std::string& n = e.name;
+    auto starts = [&n](const char* p) { return n.rfind(p, 0) == 0; };
+    if (starts("cp_")) {
+      e.stiffness_lb_per_in = v.centerplate.stiffness_lb_per_in;
+    } else if (starts("sb_")) {
+      e.stiffness_lb_per_in = v.side_bearing.stiffness_lb_per_in;
+    } else if (starts("susp_")) {
+      e.stiffness_lb_per_in = v.suspension.vertical_stiffness_lb_per_in;
+      e.damping_lb_s_per_in = c_vert;        // C13..C20, one wedge per spring
+      e.coulomb_force_lb = f_vert;
+    } else if (starts("bottom_")) {
+      e.stiffness_lb_per_in = v.suspension.bottoming_stiffness_lb_per_in;
+    } else if (starts("lat_")) {
+      // each lateral element is a pair of springs/dampers (one per side frame)
+      e.stiffness_lb_per_in = 2.0 * v.suspension.lateral_stiffness_lb_per_in;
+      e.damping_lb_s_per_in = 2.0 * d.lateral_to_vertical_ratio * c_vert;
+      e.coulomb_force_lb = 2.0 * d.lateral_to_vertical_ratio * f_vert;
+    } else if (starts("gib_")) {
+      e.stiffness_lb_per_in = v.suspension.gib_stiffness_lb_per_in;
+    } else if (starts("tracklat_")) {
+      e.stiffness_lb_per_in = v.track.lateral_stiffness_lb_per_in;
+    } else if (starts("track_")) {
+      e.stiffness_lb_per_in = v.track.vertical_stiffness_lb_per_in;
+    } else if (starts("yaw_")) {
+      e.stiffness_lb_per_in = v.suspension.yaw_stiffness_in_lb_per_rad;
+    } else if (starts("pitch_")) {
+      e.stiffness_lb_per_in = v.suspension.pitch_stiffness_in_lb_per_rad;
+    } else if (starts("freight_")) {
+      e.stiffness_lb_per_in = v.freight.cushion_stiffness_lb_per_in;
+      e.damping_lb_s_per_in = v.freight.cushion_damping_lb_s_per_in;
+    } else if (n == "coupler") {
+      e.stiffness_lb_per_in = v.coupler.stiffness_lb_per_in;
+      e.damping_lb_s_per_in = v.coupler.damping_lb_s_per_in;
+    } else {
+      throw Error("closedform: generated element '" + n + "' has no law (update buildElements)");
+    }
+    elements_.push_back(e);
+  }
+}
+
+int ClosedFormModel::elementIndex(const std::string& name) const {
+  for (int k = 0; k < kNE; ++k)
+    if (elements_[k].name == name) return k;
+  throw Error("closedform: unknown element '" + name + "'");
+}
+
+Eigen::Matrix<double, kN, kN> ClosedFormModel::massMatrix(
+    const Eigen::Ref<const Eigen::VectorXd>& q) const {
+  Eigen::Matrix<double, kN, kN, Eigen::RowMajor> M;
+  generated::massMatrix(q.data(), sym_, M.data());
+  return M;
+}
+
+void ClosedFormModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
+                               const Eigen::Ref<const Eigen::VectorXd>& qd, Evaluation& ev,
+                               const RailInputs* frozen) const {
+  ++evaluations_;
+  ev.q = q.head<kN>();
+  ev.qd = qd.head<kN>();
+  ev.inputs = frozen ? *frozen : track_.at(t);
+  const auto u = packInputs(ev.inputs, false);
+  auto ud = packInputs(ev.inputs, true);
+  if (frozen) ud.fill(0.0);
+
+  static thread_local Eigen::Matrix<double, kNE, kN, Eigen::RowMajor> J;
+  generated::deflections(ev.q.data(), u.data(), ud.data(), sym_, ev.g.data(), J.data(),
+                         ev.g_input_rate.data());
+  const Eigen::Matrix<double, kNE, 1> Jqd = J * ev.qd;
+
+  Eigen::Matrix<double, kNE, 1> F;  // total force of each element along its deflection
+  double V = 0.0, P_diss = 0.0, P_in = 0.0;
+  for (int k = 0; k < kNE; ++k) {
+    const Element& e = elements_[k];
+    const double gk = ev.g[k];
+    ev.gdot[k] = Jqd[k] + ev.g_input_rate[k];
+    ev.engaged[k] = e.law == ElementLaw::Spring || gk < 0.0;
+    const double fs = ev.engaged[k] ? e.stiffness_lb_per_in * gk : 0.0;
+    if (ev.engaged[k]) V += 0.5 * e.stiffness_lb_per_in * gk * gk;
+    double fd = 0.0;
+    if (e.damping_lb_s_per_in != 0.0) fd += e.damping_lb_s_per_in * ev.gdot[k];
+    if (e.coulomb_force_lb != 0.0)
+      fd += e.coulomb_force_lb * std::tanh(ev.gdot[k] / coulomb_velocity_in_per_s_);
+    ev.spring_force_lb[k] = fs;
+    ev.damper_force_lb[k] = fd;
+    F[k] = fs + fd;
+    // d(E+V)/dt = sum (fs + fd) g_t - sum fd gdot  (docs/model.md "Energy balance")
+    P_diss += fd * ev.gdot[k];
+    P_in += (fs + fd) * ev.g_input_rate[k];
+  }
+  for (int i = 0; i < kN; ++i) V += weight_on_coordinate_lb_[i] * ev.q[i];
+
+  Eigen::Matrix<double, kN, 1> Qf = -(J.transpose() * F);
+  for (int i = 0; i < kN; ++i) Qf[i] -= weight_on_coordinate_lb_[i];
+
+  Eigen::Matrix<double, kN, kN, Eigen::RowMajor> M;
+  generated::massMatrix(ev.q.data(), sym_, M.data());
+  Eigen::Matrix<double, kN, 1> c;
+  generated::velocityTerms(ev.q.data(), ev.qd.data(), sym_, c.data());
+  Eigen::LDLT<Eigen::Matrix<double, kN, kN>> ldlt(M);
+  ev.qdd = ldlt.solve(Qf - c);
+
+  ev.kinetic_energy_in_lb = 0.5 * ev.qd.dot(M * ev.qd);
+  ev.potential_energy_in_lb = V;
+  ev.dissipated_power_in_lb_per_s = P_diss;
+  ev.input_power_in_lb_per_s = P_in;
+}
+
+Eigen::Matrix<double, kN, 1> ClosedFormModel::generalizedForces(const Evaluation& ev) const {
+  // Q = M qdd + c; recomputed from the evaluation's accelerations.
+  Eigen::Matrix<double, kN, kN, Eigen::RowMajor> M;
+  generated::massMatrix(ev.q.data(), sym_, M.data());
+  Eigen::Matrix<double, kN, 1> c;
+  generated::velocityTerms(ev.q.data(), ev.qd.data(), sym_, c.data());
+  return M * ev.qdd + c;
+}
+
+Eigen::VectorXd ClosedFormModel::stateAtRest(const Eigen::VectorXd& q) const {
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(stateSize());
+  y.head(kN) = q;
+  return y;
+}
+
+void ClosedFormModel::derivative(double t, const Eigen::VectorXd& y, Eigen::VectorXd& ydot) {
+  Evaluation ev;
+  evaluate(t, y.head(kN), y.segment(kN, kN), ev);
+  ydot.resize(stateSize());
+  ydot.head(kN) = ev.qd;
+  ydot.segment(kN, kN) = ev.qdd;
+  ydot[2 * kN] = ev.dissipated_power_in_lb_per_s;
+  ydot[2 * kN + 1] = ev.input_power_in_lb_per_s;
+  if (!ydot.allFinite())
+    throw Error("closedform: the state derivative is not finite at t = " + std::to_string(t) +
+                " s (the run diverged)");
+}
+
+Eigen::VectorXd ClosedFormModel::staticEquilibrium(const RailInputs& inputs) {
+  // Newton's method on the generalized forces at rest, Q(q) = 0, with the inputs frozen. The Jacobian is by central differences (27 x 27, cheap); the
+  // longitudinal rigid-body motion (y1 with y6, unrestrained when KC = 0) makes it
+  // singular, so each step is the minimum-norm least-squares step.
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(kN);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(kN);
+  Evaluation ev;
+  auto residual = [&](const Eigen::VectorXd& qq) {
+    evaluate(0.0, qq, zero, ev, &inputs);
+    Eigen::Matrix<double, kN, kN, Eigen::RowMajor> M;
+    generated::massMatrix(qq.data(), sym_, M.data());
+    return Eigen::VectorXd(M * ev.qdd);   // = Q(q) at rest (c = 0 when qd = 0)
+  };
+  const double force_scale = weight_on_coordinate_lb_[Z1];
+  Eigen::VectorXd r = residual(q);
+  for (int iter = 0; iter < 50; ++iter) {
+    if (r.lpNorm<Eigen::Infinity>() < 1e-9 * force_scale) return q;
+    Eigen::MatrixXd K(kN, kN);
+    for (int j = 0; j < kN; ++j) {
+      const double h = 1e-7;
+      Eigen::VectorXd qp = q, qm = q;
+      qp[j] += h;
+      qm[j] -= h;
+      K.col(j) = (residual(qp) - residual(qm)) / (2 * h);
+    }
+    Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(K);
+    cod.setThreshold(1e-12);
+    Eigen::VectorXd step = cod.solve(-r);
+    // halve the step while it does not reduce the residual (clearance switching)
+    double lambda = 1.0;
+    Eigen::VectorXd q_new = q + step, r_new = residual(q_new);
+    while (r_new.norm() > r.norm() && lambda > 1e-3) {
+      lambda *= 0.5;
+      q_new = q + lambda * step;
+      r_new = residual(q_new);
+    }
+    q = q_new;
+    r = r_new;
+  }
+  if (r.lpNorm<Eigen::Infinity>() < 1e-9 * force_scale) return q;
+  throw Error("closedform: static equilibrium did not converge (residual " +
+              std::to_string(r.lpNorm<Eigen::Infinity>()) + " lb)");
+}
+
+void ClosedFormModel::channels(double t, const Eigen::VectorXd& y, std::vector<double>& out) {
+  Evaluation ev;
+  evaluate(t, y.head(kN), y.segment(kN, kN), ev);
+  const double g = units::kGravity_in_per_s2;
+  out.clear();
+  out.reserve(channel_names_.size());
+  // coordinates: angles in degrees
+  for (int i = 0; i < kN; ++i) {
+    const bool angle = channels::coordinateNames()[i].find("_deg") != std::string::npos;
+    out.push_back(angle ? ev.q[i] * units::kDegPerRad : ev.q[i]);
+  }
+  auto F = [&](const char* name) { return ev.spring_force_lb[elementIndex(name)]; };
+  auto gap = [&](const char* name) { return ev.g[elementIndex(name)]; };
+  auto closed = [&](const char* name) { return ev.engaged[elementIndex(name)] ? 1.0 : 0.0; };
+  auto clip = [](double x) { return x > 0.0 ? x : 0.0; };
+  // CPLATE: net reaction, compression positive, 0 while separated
+  out.push_back(clip(-(F("cp_front_left") + F("cp_front_right"))));
+  out.push_back(clip(-(F("cp_rear_left") + F("cp_rear_right"))));
+  // DELGAP side-bearing reactions
+  for (const char* n : {"sb_front_left", "sb_front_right", "sb_rear_left", "sb_rear_right"})
+    out.push_back(-F(n));
+  // CAL: lateral force of the truck on the bolster, springs + gibs (the paper excludes the dampers)
+  out.push_back(-(F("lat_front_fwd") + F("lat_front_aft") - F("gib_front_left") + F("gib_front_right")));
+  out.push_back(-(F("lat_rear_fwd") + F("lat_rear_aft") - F("gib_rear_left") + F("gib_rear_right")));
+  // wheel loads, compression positive, 0 while lifted
+  const char* wheels[8] = {"track_front_lead_left",  "track_front_lead_right",
+                           "track_front_trail_left", "track_front_trail_right",
+                           "track_rear_lead_left",   "track_rear_lead_right",
+                           "track_rear_trail_left",  "track_rear_trail_right"};
+  for (const char* n : wheels) out.push_back(clip(-F(n)));
+  // CAL two-wheel totals: the spring forces summed, then clipped (listing CAL 000679-000688)
+  out.push_back(clip(-(F(wheels[0]) + F(wheels[2]))));
+  out.push_back(clip(-(F(wheels[1]) + F(wheels[3]))));
+  out.push_back(clip(-(F(wheels[4]) + F(wheels[6]))));
+  out.push_back(clip(-(F(wheels[5]) + F(wheels[7]))));
+  // spring-group compressions from the free length: TL - g_bottoming (RF, RR, LF, LR)
+  const double TL = sym_.TL;
+  out.push_back(TL - gap("bottom_front_right"));
+  out.push_back(TL - gap("bottom_rear_right"));
+  out.push_back(TL - gap("bottom_front_left"));
+  out.push_back(TL - gap("bottom_rear_left"));
+  // switches delta1..delta12
+  for (const char* n : {"sb_front_left", "sb_front_right", "sb_rear_left", "sb_rear_right",
+                        "gib_front_left", "gib_front_right", "gib_rear_left", "gib_rear_right",
+                        "bottom_front_left", "bottom_front_right", "bottom_rear_left",
+                        "bottom_rear_right"})
+    out.push_back(closed(n));
+  // T5000 points: a = J qdd + (dJ/dt) qd
+  std::array<double, generated::kNumPoints> pos{}, conv{};
+  Eigen::Matrix<double, generated::kNumPoints, kN, Eigen::RowMajor> JP;
+  generated::carbodyPoints(ev.q.data(), ev.qd.data(), sym_, pos.data(), JP.data(), conv.data());
+  const Eigen::Matrix<double, generated::kNumPoints, 1> acc =
+      JP * ev.qdd + Eigen::Map<Eigen::Matrix<double, generated::kNumPoints, 1>>(conv.data());
+  // generated order: front_vertical, rear_vertical, front_roof, rear_roof, front_floor, rear_floor
+  for (int k = 0; k < generated::kNumPoints; ++k) out.push_back(acc[k] / g);
+  out.push_back(ev.qdd[X1] / g);
+  out.push_back(ev.qdd[Z1] / g);
+  // freight absolute accelerations
+  out.push_back(ev.qdd[X6] / g);
+  out.push_back(ev.qdd[Y6] / g);
+  out.push_back(ev.qdd[Z6] / g);
+  // energies
+  out.push_back(ev.kinetic_energy_in_lb);
+  out.push_back(ev.potential_energy_in_lb);
+  out.push_back(y.size() > 2 * kN ? y[2 * kN] : 0.0);
+  out.push_back(y.size() > 2 * kN + 1 ? y[2 * kN + 1] : 0.0);
+  if (out.size() != channel_names_.size())
+    throw Error("closedform: produced " + std::to_string(out.size()) + " channels, expected " +
+                std::to_string(channel_names_.size()));
+}
+
+}  // namespace railcar::closedform

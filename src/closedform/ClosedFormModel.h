@@ -1,0 +1,106 @@
+#pragma once
+// The paper's closed-form 27-DOF model: Lagrange's equations of the energies
+// of App. A (derived by tools/derive_closedform.py), solved for the
+// accelerations with Eigen at every evaluation.
+//
+// Element laws, all acting on a generated deflection g_e(q, u) (docs/model.md):
+//   linear spring     F = k g                       V = 1/2 k g^2
+//   clearance spring  F = k g   while g < 0, else 0 V = 1/2 k g^2 [g < 0]  (switches delta1..12)
+//   viscous damper    F = c gdot                    (C-1 equivalent viscous)
+//   Coulomb damper    F = F0 tanh(gdot / v_eps)     (SGNFUN, regularized: docs/model.md)
+// and the generalized force of each element is Q = -F dg/dq.
+#include <array>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "closedform/generated/PaperEquations.h"
+#include "model/VehicleParameters.h"
+#include "scenario/Scenario.h"
+#include "scenario/TrackInput.h"
+#include "sim/Engine.h"
+
+namespace railcar::closedform {
+
+constexpr int kN = generated::kNumCoordinates;   // 27
+constexpr int kNE = generated::kNumElements;
+
+enum class ElementLaw { Spring, Clearance };
+
+/// One potential/dissipative element of the paper's energies.
+struct Element {
+  std::string name;          // e.g. "sb_front_left"
+  std::string paper_symbol;  // e.g. "K5 delta1"
+  ElementLaw law;
+  double stiffness_lb_per_in;    // k (lb/rad... for angular springs: in*lb/rad)
+  double damping_lb_s_per_in;    // c, viscous (0: none)
+  double coulomb_force_lb;       // F0, Coulomb (0: none)
+};
+
+/// Everything computed at one (t, y): forces, accelerations, energies.
+struct Evaluation {
+  RailInputs inputs;
+  Eigen::Matrix<double, kN, 1> q, qd, qdd;
+  std::array<double, kNE> g{}, gdot{}, g_input_rate{};
+  std::array<double, kNE> spring_force_lb{};   // k delta g (0 for open clearances)
+  std::array<double, kNE> damper_force_lb{};   // c gdot or F0 tanh(gdot/v)
+  std::array<bool, kNE> engaged{};             // clearance closed (always true for springs)
+  double kinetic_energy_in_lb = 0.0;
+  double potential_energy_in_lb = 0.0;         // springs + gravity
+  double dissipated_power_in_lb_per_s = 0.0;   // sum F_damper gdot >= 0
+  double input_power_in_lb_per_s = 0.0;        // work rate of the rail and coupler inputs
+};
+
+struct ClosedFormOptions {
+  DampingModel damping;       // overrides the vehicle file's damping.model
+};
+
+class ClosedFormModel : public Engine {
+ public:
+  ClosedFormModel(const VehicleParameters& vehicle, const Scenario& scenario,
+                  const ClosedFormOptions& options);
+
+  std::string name() const override { return "closedform"; }
+  int numCoordinates() const override { return kN; }
+  int stateSize() const override { return 2 * kN + 2; }
+  RailInputs railInputs(double t) const override { return track_.at(t); }
+  Eigen::VectorXd staticEquilibrium(const RailInputs& inputs) override;
+  Eigen::VectorXd stateAtRest(const Eigen::VectorXd& q) const override;
+  void derivative(double t, const Eigen::VectorXd& y, Eigen::VectorXd& ydot) override;
+  const std::vector<std::string>& channelNames() const override { return channel_names_; }
+  void channels(double t, const Eigen::VectorXd& y, std::vector<double>& values) override;
+  long evaluationCount() const override { return evaluations_; }
+
+  /// Full evaluation at (t, q, qd) with the scenario's inputs at t, or, when
+  /// `frozen` is given, with those inputs held still (zero rates).
+  void evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
+                const Eigen::Ref<const Eigen::VectorXd>& qd, Evaluation& ev,
+                const RailInputs* frozen = nullptr) const;
+
+  /// Generalized forces Q(q, qd, t) (springs, dampers, gravity), without inertia.
+  Eigen::Matrix<double, kN, 1> generalizedForces(const Evaluation& ev) const;
+
+  Eigen::Matrix<double, kN, kN> massMatrix(const Eigen::Ref<const Eigen::VectorXd>& q) const;
+
+  const std::vector<Element>& elements() const { return elements_; }
+  int elementIndex(const std::string& name) const;   // throws for an unknown name
+  const generated::PaperSymbols& symbols() const { return sym_; }
+  const TrackInput& trackInput() const { return track_; }
+  double freeLengthGap_in() const { return sym_.GAP; }
+  double verticalDampingCoefficient_lb_s_per_in() const { return vertical_c_; }
+
+ private:
+  void buildElements(const VehicleParameters& v, DampingModel damping, double speed_mph);
+
+  TrackInput track_;
+  generated::PaperSymbols sym_{};
+  std::vector<Element> elements_;
+  std::array<double, kN> weight_on_coordinate_lb_{};   // m_i g on the z coordinates
+  double coulomb_velocity_in_per_s_;
+  double vertical_c_ = 0.0;
+  std::vector<std::string> channel_names_;
+  mutable long evaluations_ = 0;
+};
+
+}  // namespace railcar::closedform

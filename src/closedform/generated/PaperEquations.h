@@ -1,0 +1,79 @@
+#pragma once
+// Interface of the generated closed-form equations (tools/derive_closedform.py).
+// Arrays are row-major; n = 27 coordinates in the paper's order (q1..q27).
+namespace railcar::closedform::generated {
+
+inline constexpr int kNumCoordinates = 27;
+inline constexpr int kNumInputs = 17;  // V1..V8, R9..R16, ys
+inline constexpr int kNumElements = 52;
+inline constexpr int kNumPoints = 6;
+
+/// Every symbol of the paper the equations use (App. A notation).
+struct PaperSymbols {
+  double m1;
+  double m2;
+  double m3;
+  double m4;
+  double m5;
+  double m6;
+  double Ix1;
+  double Iy1;
+  double Iz1;
+  double Ix2;
+  double Iy2;
+  double Iz2;
+  double Ix3;
+  double Iy3;
+  double Iz3;
+  double Ix4;
+  double Iy4;
+  double Iz4;
+  double Ix5;
+  double Iy5;
+  double Iz5;
+  double r1;
+  double r2;
+  double r3;
+  double r4;
+  double r5;
+  double d1;
+  double d2;
+  double d3;
+  double d4;
+  double d5;
+  double e;
+  double g1;
+  double h2;
+  double h3;
+  double H;
+  double Dax;
+  double R;
+  double GAP;
+  double GIB;
+  double TL;
+  double fx;
+  double fy;
+  double fz;
+  double XM;
+  double XN;
+  double XL;
+};
+
+/// Element names (in the order of g, J) and the paper's symbol for each.
+extern const char* const kElementNames[kNumElements];
+extern const char* const kElementPaperSymbols[kNumElements];
+extern const char* const kPointNames[kNumPoints];
+
+/// M(q) = d2E/dqd2 (n x n).
+void massMatrix(const double* q, const PaperSymbols& p, double* M);
+/// c(q, qd) = (d/dq dE/dqd) qd - dE/dq, so that M qdd + c = Q.
+void velocityTerms(const double* q, const double* qd, const PaperSymbols& p, double* c);
+/// Deflection g_e(q, u) of every element, its Jacobian dg_e/dq (kNumElements x n)
+/// and its explicit rate from the inputs, dg_e/du * ud.
+void deflections(const double* q, const double* u, const double* ud, const PaperSymbols& p,
+                 double* g, double* J, double* g_input_rate);
+/// Car-body points (T5000): position, Jacobian (kNumPoints x n) and (dJ/dt) qd.
+void carbodyPoints(const double* q, const double* qd, const PaperSymbols& p,
+                   double* position, double* J, double* convective);
+
+}  // namespace railcar::closedform::generated

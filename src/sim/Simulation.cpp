@@ -1,0 +1,70 @@
+#include "sim/Simulation.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "closedform/ClosedFormModel.h"
+#include "core/Error.h"
+#include "solver/Integrators.h"
+
+namespace railcar {
+
+std::unique_ptr<Engine> makeEngine(const std::string& engine_name, const VehicleParameters& vehicle,
+                                   const Scenario& scenario) {
+  if (engine_name == "closedform") {
+    closedform::ClosedFormOptions options{vehicle.damping.model};
+    return std::make_unique<closedform::ClosedFormModel>(vehicle, scenario, options);
+  }
+  throw Error("--engine: unknown engine '" + engine_name + "' (expected: closedform)");
+}
+
+RunResult simulate(Engine& engine, const Scenario& scenario, const IntegratorOptions& options,
+                   const ProgressCallback& progress) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const long evals_before = engine.evaluationCount();
+  RunResult result;
+  result.series = TimeSeries(engine.channelNames());
+
+  // Section 4.2: the simulation starts from the static equilibrium, here solved on the
+  // track under the car at t = 0, or on level track (the listing's start), docs/model.md.
+  const RailInputs start = scenario.initial_equilibrium == InitialEquilibrium::TrackAtStart
+                               ? engine.railInputs(0.0)
+                               : RailInputs{};
+  result.initial_state = engine.stateAtRest(engine.staticEquilibrium(start));
+
+  solver::OutputGrid grid{0.0, scenario.duration_s, scenario.output_interval_s};
+  std::vector<double> breakpoints;
+  if (scenario.track.input_end_s > 0.0 && scenario.track.input_end_s < scenario.duration_s)
+    breakpoints.push_back(scenario.track.input_end_s);
+
+  std::vector<double> values;
+  const int n_out = grid.count();
+  int k = 0;
+  auto observer = [&](double t, const Eigen::VectorXd& y) {
+    engine.channels(t, y, values);
+    for (std::size_t i = 0; i < values.size(); ++i)
+      if (!std::isfinite(values[i]))
+        throw Error("run diverged: channel " + engine.channelNames()[i] + " is not finite at t = " +
+                    std::to_string(t) + " s");
+    result.series.append(t, values);
+    ++k;
+    if (progress && (k % 20 == 0 || k == n_out)) progress(double(k) / n_out, t);
+  };
+  auto f = [&engine](double t, const Eigen::VectorXd& y, Eigen::VectorXd& ydot) {
+    engine.derivative(t, y, ydot);
+  };
+  if (options.kind == IntegratorKind::RK4) {
+    solver::integrateRK4(f, result.initial_state, grid, options.rk4_step_s, breakpoints, observer);
+  } else {
+    solver::AdaptiveOptions ao;
+    ao.relative_tolerance = options.relative_tolerance;
+    ao.absolute_tolerance = options.absolute_tolerance;
+    solver::integrateDopri5(f, result.initial_state, grid, ao, breakpoints, observer);
+  }
+  result.evaluations = engine.evaluationCount() - evals_before;
+  result.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return result;
+}
+
+}  // namespace railcar

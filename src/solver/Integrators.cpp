@@ -1,0 +1,195 @@
+#include "solver/Integrators.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/Error.h"
+
+namespace railcar::solver {
+
+int OutputGrid::count() const {
+  // samples at t0 + k dt while <= t_end (within round-off), plus t_end itself
+  const int n = static_cast<int>(std::floor((t_end - t0) / dt + 1e-9));
+  const bool ends_on_grid = std::fabs(t0 + n * dt - t_end) <= 1e-9 * std::max(1.0, t_end);
+  return n + (ends_on_grid ? 1 : 2);
+}
+
+double OutputGrid::at(int k) const {
+  const int n = count();
+  return k == n - 1 ? t_end : t0 + k * dt;
+}
+
+namespace {
+
+void checkFinite(const Eigen::VectorXd& y, double t) {
+  if (!y.allFinite())
+    throw Error("integrator: the state became non-finite at t = " + std::to_string(t) +
+                " s (the run diverged)");
+}
+
+/// Next time the integrator must stop at: the next output time or breakpoint.
+double nextStop(double t, double t_out, const std::vector<double>& breakpoints) {
+  double stop = t_out;
+  for (double b : breakpoints)
+    if (b > t + 1e-12 && b < stop) stop = b;
+  return stop;
+}
+
+}  // namespace
+
+IntegrationStats integrateRK4(const OdeFunction& f, const Eigen::VectorXd& y0, const OutputGrid& grid,
+                              double h, const std::vector<double>& breakpoints, const Observer& observer) {
+  IntegrationStats stats;
+  Eigen::VectorXd y = y0, k1, k2, k3, k4, tmp;
+  double t = grid.t0;
+  observer(t, y);
+  const int n_out = grid.count();
+  for (int k = 1; k < n_out; ++k) {
+    const double t_out = grid.at(k);
+    while (t < t_out - 1e-12) {
+      const double stop = nextStop(t, t_out, breakpoints);
+      const int n = std::max(1, static_cast<int>(std::ceil((stop - t) / h - 1e-9)));
+      const double hh = (stop - t) / n;
+      for (int i = 0; i < n; ++i) {
+        // section 5.6: y+ = y + h/6 (K1 + 2 K2 + 2 K3 + K4)
+        f(t, y, k1);
+        tmp = y + 0.5 * hh * k1;
+        f(t + 0.5 * hh, tmp, k2);
+        tmp = y + 0.5 * hh * k2;
+        f(t + 0.5 * hh, tmp, k3);
+        tmp = y + hh * k3;
+        // at a breakpoint, the last stage takes the left limit of the inputs
+        const bool at_stop = i == n - 1;
+        f(at_stop ? std::nextafter(stop, t) : t + hh, tmp, k4);
+        y += (hh / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+        t = (i == n - 1) ? stop : t + hh;
+        stats.evaluations += 4;
+        ++stats.steps;
+        checkFinite(y, t);
+      }
+    }
+    observer(t_out, y);
+  }
+  return stats;
+}
+
+IntegrationStats integrateDopri5(const OdeFunction& f, const Eigen::VectorXd& y0, const OutputGrid& grid,
+                                 const AdaptiveOptions& opt, const std::vector<double>& breakpoints,
+                                 const Observer& observer) {
+  // Butcher tableau of Dormand & Prince (1980).
+  constexpr double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
+  constexpr double a21 = 1.0 / 5;
+  constexpr double a31 = 3.0 / 40, a32 = 9.0 / 40;
+  constexpr double a41 = 44.0 / 45, a42 = -56.0 / 15, a43 = 32.0 / 9;
+  constexpr double a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561,
+                   a54 = -212.0 / 729;
+  constexpr double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247, a64 = 49.0 / 176,
+                   a65 = -5103.0 / 18656;
+  constexpr double a71 = 35.0 / 384, a73 = 500.0 / 1113, a74 = 125.0 / 192, a75 = -2187.0 / 6784,
+                   a76 = 11.0 / 84;
+  constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -17253.0 / 339200,
+                   e6 = 22.0 / 525, e7 = -1.0 / 40;
+  // dense output (Hairer's CONTD5)
+  constexpr double d1 = -12715105075.0 / 11282082432.0, d3 = 87487479700.0 / 32700410799.0,
+                   d4 = -10690763975.0 / 1880347072.0, d5 = 701980252875.0 / 199316789632.0,
+                   d6 = -1453857185.0 / 822651844.0, d7 = 69997945.0 / 29380423.0;
+
+  IntegrationStats stats;
+  const Eigen::Index n = y0.size();
+  Eigen::VectorXd y = y0, y_new(n), k1(n), k2(n), k3(n), k4(n), k5(n), k6(n), k7(n), tmp(n), err(n);
+  Eigen::VectorXd r1(n), r2(n), r3(n), r4(n), r5(n);
+  double t = grid.t0;
+  double h = opt.initial_step;
+  double err_prev = 1e-4;
+  observer(t, y);
+  f(t, y, k1);
+  ++stats.evaluations;
+  int k_out = 1;
+  const int n_out = grid.count();
+  const double t_end = grid.t_end;
+  while (k_out < n_out) {
+    // never step across a breakpoint: land on it exactly
+    double stop = t_end;
+    for (double b : breakpoints)
+      if (b > t + 1e-12 && b < stop) stop = b;
+    if (opt.max_step > 0.0) h = std::min(h, opt.max_step);
+    bool lands = false;
+    if (t + h >= stop - 1e-12 * std::max(1.0, std::fabs(stop))) {
+      h = stop - t;
+      lands = true;
+    }
+    if (h < 1e-14 * std::max(1.0, std::fabs(t)))
+      throw Error("integrator: step size underflow at t = " + std::to_string(t) +
+                  " s (the run is too stiff or diverged)");
+    tmp = y + h * a21 * k1;
+    f(t + c2 * h, tmp, k2);
+    tmp = y + h * (a31 * k1 + a32 * k2);
+    f(t + c3 * h, tmp, k3);
+    tmp = y + h * (a41 * k1 + a42 * k2 + a43 * k3);
+    f(t + c4 * h, tmp, k4);
+    tmp = y + h * (a51 * k1 + a52 * k2 + a53 * k3 + a54 * k4);
+    f(t + c5 * h, tmp, k5);
+    tmp = y + h * (a61 * k1 + a62 * k2 + a63 * k3 + a64 * k4 + a65 * k5);
+    f(t + h, tmp, k6);
+    y_new = y + h * (a71 * k1 + a73 * k3 + a74 * k4 + a75 * k5 + a76 * k6);
+    const double t_new = lands ? stop : t + h;
+    // at a breakpoint, the last stage takes the left limit of the inputs
+    f(lands && stop < t_end ? std::nextafter(t_new, t) : t_new, y_new, k7);
+    stats.evaluations += 6;
+    err = h * (e1 * k1 + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6 + e7 * k7);
+    double sum = 0.0;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double sc = opt.absolute_tolerance +
+                        opt.relative_tolerance * std::max(std::fabs(y[i]), std::fabs(y_new[i]));
+      sum += (err[i] / sc) * (err[i] / sc);
+    }
+    const double err_norm = std::sqrt(sum / static_cast<double>(n));
+    if (!std::isfinite(err_norm)) {
+      // a trial stage left the region where the model is finite: retry smaller
+      h *= 0.1;
+      ++stats.rejected_steps;
+      continue;
+    }
+    if (err_norm <= 1.0) {
+      // dense output coefficients, then report every output time inside (t, t_new]
+      r1 = y;
+      r2 = y_new - y;
+      r3 = h * k1 - r2;
+      r4 = r2 - h * k7 - r3;
+      r5 = h * (d1 * k1 + d3 * k3 + d4 * k4 + d5 * k5 + d6 * k6 + d7 * k7);
+      while (k_out < n_out && grid.at(k_out) <= t_new + 1e-12) {
+        const double to = grid.at(k_out);
+        const double th = (to - t) / h;
+        const double th1 = 1.0 - th;
+        tmp = (std::fabs(to - t_new) <= 1e-12) ? y_new
+                                                : Eigen::VectorXd(r1 + th * (r2 + th1 * (r3 + th * (r4 + th1 * r5))));
+        checkFinite(tmp, to);
+        observer(to, tmp);
+        ++k_out;
+      }
+      t = t_new;
+      y = y_new;
+      checkFinite(y, t);
+      k1 = k7;   // first same as last
+      ++stats.steps;
+      // PI step control (Hairer II.4, beta = 0.04)
+      const double e = std::max(err_norm, 1e-10);
+      double fac = 0.9 * std::pow(e, -0.7 / 5.0) * std::pow(err_prev, 0.04);
+      fac = std::clamp(fac, 0.2, 5.0);
+      err_prev = std::max(err_norm, 1e-4);
+      if (lands && stop < t_end) {
+        // restart after a breakpoint: the derivative may jump there
+        f(t, y, k1);
+        ++stats.evaluations;
+      }
+      h *= fac;
+    } else {
+      ++stats.rejected_steps;
+      h *= std::max(0.2, 0.9 * std::pow(err_norm, -0.2));
+    }
+  }
+  return stats;
+}
+
+}  // namespace railcar::solver

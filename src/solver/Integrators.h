@@ -1,0 +1,51 @@
+#pragma once
+// Time integrators for y' = f(t, y): the paper's fixed-step fourth-order
+// Runge-Kutta (section 5.6, subroutine RUNG) and an adaptive, error-controlled
+// Dormand-Prince 5(4) method with dense output (Hairer, Norsett & Wanner,
+// "Solving ODEs I", II.5, code DOPRI5). Both report the state at equally spaced
+// output times and never step across a declared breakpoint (a known
+// discontinuity of the inputs, e.g. the end of the bounce profile).
+#include <functional>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace railcar::solver {
+
+using OdeFunction = std::function<void(double t, const Eigen::VectorXd& y, Eigen::VectorXd& ydot)>;
+/// Called at each output time t0, t0 + dt, ..., t_end with the state there.
+using Observer = std::function<void(double t, const Eigen::VectorXd& y)>;
+
+struct OutputGrid {
+  double t0;
+  double t_end;
+  double dt;            // output interval; the last sample is at t_end
+  int count() const;    // number of samples, including t0 and t_end
+  double at(int k) const;
+};
+
+struct IntegrationStats {
+  long steps = 0;
+  long rejected_steps = 0;
+  long evaluations = 0;
+};
+
+/// Classical RK4 with steps no larger than h, shortened to land on output times and
+/// breakpoints. Throws railcar::Error if the state becomes non-finite.
+IntegrationStats integrateRK4(const OdeFunction& f, const Eigen::VectorXd& y0, const OutputGrid& grid,
+                              double h, const std::vector<double>& breakpoints, const Observer& observer);
+
+struct AdaptiveOptions {
+  double relative_tolerance = 1e-7;
+  double absolute_tolerance = 1e-9;
+  double initial_step = 1e-4;
+  double max_step = 0.0;        // 0: unlimited
+};
+
+/// Dormand-Prince 5(4) with PI step-size control and 4th-order dense output.
+/// Throws railcar::Error on a non-finite state or a step-size underflow.
+IntegrationStats integrateDopri5(const OdeFunction& f, const Eigen::VectorXd& y0, const OutputGrid& grid,
+                                 const AdaptiveOptions& options, const std::vector<double>& breakpoints,
+                                 const Observer& observer);
+
+}  // namespace railcar::solver
