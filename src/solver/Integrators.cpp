@@ -130,12 +130,14 @@ IntegrationStats integrateDopri5(const OdeFunction& f, const Eigen::VectorXd& y0
     f(t + c4 * h, tmp, k4);
     tmp = y + h * (a51 * k1 + a52 * k2 + a53 * k3 + a54 * k4);
     f(t + c5 * h, tmp, k5);
-    tmp = y + h * (a61 * k1 + a62 * k2 + a63 * k3 + a64 * k4 + a65 * k5);
-    f(t + h, tmp, k6);
-    y_new = y + h * (a71 * k1 + a73 * k3 + a74 * k4 + a75 * k5 + a76 * k6);
+    // stages 6 and 7 sit at the end of the step: at a breakpoint they take the left
+    // limit of the inputs, so no stage sees the other side of a discontinuity
     const double t_new = lands ? stop : t + h;
-    // at a breakpoint, the last stage takes the left limit of the inputs
-    f(lands && stop < t_end ? std::nextafter(t_new, t) : t_new, y_new, k7);
+    const double t_end_stage = lands && stop < t_end ? std::nextafter(t_new, t) : t_new;
+    tmp = y + h * (a61 * k1 + a62 * k2 + a63 * k3 + a64 * k4 + a65 * k5);
+    f(t_end_stage, tmp, k6);
+    y_new = y + h * (a71 * k1 + a73 * k3 + a74 * k4 + a75 * k5 + a76 * k6);
+    f(t_end_stage, y_new, k7);
     stats.evaluations += 6;
     err = h * (e1 * k1 + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6 + e7 * k7);
     double sum = 0.0;

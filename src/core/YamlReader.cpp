@@ -1,0 +1,210 @@
+#include "core/YamlReader.h"
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <regex>
+#include <set>
+#include <vector>
+
+namespace railcar::yaml {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// A plain scalar: written without quotes and without an explicit tag
+/// (yaml-cpp tags plain scalars "?" and quoted or block scalars "!").
+bool isPlainScalar(const YAML::Node& node) { return node.IsScalar() && node.Tag() == "?"; }
+
+}  // namespace
+
+YAML::Node loadYamlFile(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw InputError(path, "file", "does not exist");
+  if (!fs::is_regular_file(path, ec)) throw InputError(path, "file", "is not a regular file");
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "file", "cannot be read");
+  try {
+    const std::vector<YAML::Node> documents = YAML::LoadAll(in);
+    // YAML::Load would silently ignore every document after the first.
+    if (documents.size() > 1)
+      throw InputError(path, "file",
+                       "expected one YAML document, got " + std::to_string(documents.size()));
+    return documents.empty() ? YAML::Node() : documents.front();
+  } catch (const YAML::ParserException& e) {
+    // yaml-cpp counts lines and columns from 0.
+    throw InputError(path,
+                     "line " + std::to_string(e.mark.line + 1) + ", column " +
+                         std::to_string(e.mark.column + 1),
+                     "YAML syntax error: " + e.msg);
+  }
+}
+
+std::optional<double> parseNumber(const YAML::Node& node) {
+  if (!isPlainScalar(node)) return std::nullopt;
+  // YAML 1.2 core schema, decimal forms only (hexadecimal or octal would be
+  // a surprise in a physical data file, so they are not numbers here).
+  static const std::regex kDecimal(R"([-+]?(\.[0-9]+|[0-9]+(\.[0-9]*)?)([eE][-+]?[0-9]+)?)");
+  static const std::regex kInfinity(R"([-+]?\.(inf|Inf|INF))");
+  static const std::regex kNotANumber(R"(\.(nan|NaN|NAN))");
+  const std::string& text = node.Scalar();
+  if (std::regex_match(text, kInfinity))
+    return text[0] == '-' ? -std::numeric_limits<double>::infinity()
+                          : std::numeric_limits<double>::infinity();
+  if (std::regex_match(text, kNotANumber)) return kNaN;
+  if (!std::regex_match(text, kDecimal)) return std::nullopt;
+  const char* first = text.data() + (text[0] == '+' ? 1 : 0);  // from_chars takes no '+'
+  const char* last = text.data() + text.size();
+  double value = 0.0;
+  const auto [end, error] = std::from_chars(first, last, value);
+  if (error != std::errc() || end != last) return std::nullopt;  // e.g. 1e400: out of range
+  return value;
+}
+
+bool satisfies(double value, Bound bound) {
+  if (!std::isfinite(value)) return false;
+  switch (bound) {
+    case Bound::Finite: return true;
+    case Bound::NonNegative: return value >= 0.0;
+    case Bound::Positive: return value > 0.0;
+  }
+  return false;
+}
+
+std::string expectedNumber(Bound bound, const std::string& unit) {
+  std::string text;
+  switch (bound) {
+    case Bound::Finite: text = "a number"; break;
+    case Bound::NonNegative: text = "a number >= 0"; break;
+    case Bound::Positive: text = "a positive number"; break;
+  }
+  return unit.empty() ? text : text + " (" + unit + ")";
+}
+
+std::string describe(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Map: return "a mapping";
+    case YAML::NodeType::Scalar:
+      if (!isPlainScalar(node)) return "the string \"" + node.Scalar() + "\"";
+      if (parseNumber(node)) return node.Scalar();
+      return "\"" + node.Scalar() + "\"";
+    case YAML::NodeType::Null:
+    case YAML::NodeType::Undefined:
+      break;
+  }
+  return "an empty value";
+}
+
+std::string formatNumber(double value) {
+  std::array<char, 64> buffer{};
+  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+  return std::string(buffer.data(), result.ptr);
+}
+
+std::string joinNames(const std::vector<std::string>& names) {
+  std::string text;
+  for (const std::string& name : names) text += (text.empty() ? "" : ", ") + name;
+  return text;
+}
+
+// ---- YamlMap
+
+YamlMap::YamlMap(YAML::Node node, std::string file, std::string path)
+    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
+
+YamlMap YamlMap::document(const YAML::Node& root, const std::string& file) {
+  if (!root.IsMap()) throw InputError(file, "top level", "expected a mapping, got " + describe(root));
+  return YamlMap(root, file, "");
+}
+
+std::string YamlMap::field(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+void YamlMap::recordError(const InputError& error) {
+  if (!error_) error_ = error;
+}
+
+void YamlMap::reportError(const std::string& key, const std::string& message) {
+  recordError(InputError(file_, field(key), message));
+}
+
+std::optional<YAML::Node> YamlMap::value(const std::string& key) {
+  if (std::find(expected_keys_.begin(), expected_keys_.end(), key) == expected_keys_.end())
+    expected_keys_.push_back(key);
+  for (auto it = node_.begin(); it != node_.end(); ++it)
+    if (it->first.IsScalar() && it->first.Scalar() == key) return it->second;
+  reportError(key, "missing required key");
+  return std::nullopt;
+}
+
+void YamlMap::requireSchema(const std::string& expected) {
+  const std::optional<YAML::Node> node = value("schema");
+  if (!node) throw InputError(file_, field("schema"), "missing required key");
+  if (!node->IsScalar() || node->Scalar() != expected)
+    throw InputError(file_, field("schema"), "expected \"" + expected + "\", got " + describe(*node));
+}
+
+double YamlMap::number(const std::string& key, Bound bound, const std::string& unit) {
+  const std::optional<YAML::Node> node = value(key);
+  if (!node) return kNaN;
+  const std::optional<double> number = parseNumber(*node);
+  if (number && satisfies(*number, bound)) return *number;
+  reportError(key, "expected " + expectedNumber(bound, unit) + ", got " + describe(*node));
+  return kNaN;
+}
+
+std::string YamlMap::string(const std::string& key) {
+  const std::optional<YAML::Node> node = value(key);
+  if (!node) return {};
+  if (node->IsScalar() && !node->Scalar().empty()) return node->Scalar();
+  reportError(key, "expected a non-empty string, got " + describe(*node));
+  return {};
+}
+
+std::optional<std::size_t> YamlMap::choiceIndex(const std::string& key,
+                                                const std::vector<std::string>& names) {
+  const std::optional<YAML::Node> node = value(key);
+  if (!node) return std::nullopt;
+  if (node->IsScalar()) {
+    const auto found = std::find(names.begin(), names.end(), node->Scalar());
+    if (found != names.end()) return static_cast<std::size_t>(found - names.begin());
+  }
+  reportError(key, "expected one of: " + joinNames(names) + "; got " + describe(*node));
+  return std::nullopt;
+}
+
+std::optional<YamlMap> YamlMap::sectionMap(const std::string& key) {
+  const std::optional<YAML::Node> node = value(key);
+  if (!node) return std::nullopt;
+  if (!node->IsMap()) {
+    reportError(key, "expected a mapping, got " + describe(*node));
+    return std::nullopt;
+  }
+  return YamlMap(*node, file_, field(key));
+}
+
+std::optional<InputError> YamlMap::firstError() const {
+  std::set<std::string> seen;
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    const std::string key = it->first.IsScalar() ? it->first.Scalar() : describe(it->first);
+    if (std::find(expected_keys_.begin(), expected_keys_.end(), key) == expected_keys_.end())
+      return InputError(file_, field(key),
+                        "unknown key (expected one of: " + joinNames(expected_keys_) + ")");
+    if (!seen.insert(key).second) return InputError(file_, field(key), "duplicate key");
+  }
+  return error_;
+}
+
+void YamlMap::finish() const {
+  if (std::optional<InputError> error = firstError()) throw *error;
+}
+
+}  // namespace railcar::yaml

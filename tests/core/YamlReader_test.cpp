@@ -1,0 +1,49 @@
+// The building blocks of the input-file loaders: number forms and descriptions.
+#include "core/YamlReader.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace railcar::yaml {
+namespace {
+
+YAML::Node scalar(const std::string& text) { return YAML::Load("v: " + text)["v"]; }
+
+TEST(YamlReader, ParseNumber) {
+  EXPECT_EQ(parseNumber(scalar("12")), 12.0);
+  EXPECT_EQ(parseNumber(scalar("-0.5")), -0.5);
+  EXPECT_EQ(parseNumber(scalar("+1e3")), 1000.0);
+  EXPECT_EQ(parseNumber(scalar(".5")), 0.5);
+  EXPECT_EQ(parseNumber(scalar("5.")), 5.0);
+  EXPECT_EQ(parseNumber(scalar("-.inf")), -INFINITY);
+  EXPECT_TRUE(std::isnan(parseNumber(scalar(".nan")).value()));
+  for (const char* text : {"\"5\"", "'5'", "!!float 5", "0x10", "1_000", "inf", "nan", "5 lb", "1e400",
+                           "true", "~", "[5]", "{a: 5}"})
+    EXPECT_EQ(parseNumber(scalar(text)), std::nullopt) << text;
+}
+
+TEST(YamlReader, Describe) {
+  EXPECT_EQ(describe(scalar("-5")), "-5");
+  EXPECT_EQ(describe(scalar("heavy")), "\"heavy\"");
+  EXPECT_EQ(describe(scalar("\"5\"")), "the string \"5\"");
+  EXPECT_EQ(describe(scalar("[1, 2]")), "a list");
+  EXPECT_EQ(describe(scalar("{a: 1}")), "a mapping");
+  EXPECT_EQ(describe(scalar("")), "an empty value");
+  EXPECT_EQ(describe(scalar("null")), "an empty value");
+}
+
+TEST(YamlReader, Expectations) {
+  EXPECT_EQ(expectedNumber(Bound::Positive, "lb"), "a positive number (lb)");
+  EXPECT_EQ(expectedNumber(Bound::NonNegative, "in"), "a number >= 0 (in)");
+  EXPECT_EQ(expectedNumber(Bound::Finite, ""), "a number");
+  EXPECT_TRUE(satisfies(0.0, Bound::NonNegative));
+  EXPECT_FALSE(satisfies(0.0, Bound::Positive));
+  EXPECT_FALSE(satisfies(INFINITY, Bound::Finite));
+  EXPECT_EQ(formatNumber(-3.0), "-3");
+  EXPECT_EQ(formatNumber(0.005), "0.005");
+  EXPECT_EQ(formatNumber(331.2), "331.2");
+}
+
+}  // namespace
+}  // namespace railcar::yaml
