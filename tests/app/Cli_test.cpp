@@ -1,0 +1,109 @@
+// The command line as a user meets it: the railcar binary is run as a process;
+// exit codes, stderr messages and output files are checked.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+struct Result {
+  int exit_code;
+  std::string out;
+  std::string err;
+};
+
+Result run(const std::string& args) {
+  const auto dir = std::filesystem::temp_directory_path() / ("railcar_cli_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string out = (dir / "stdout").string(), err = (dir / "stderr").string();
+  const std::string cmd = std::string(RAILCAR_BINARY) + " " + args + " >" + out + " 2>" + err;
+  const int status = std::system(cmd.c_str());
+  auto slurp = [](const std::string& p) {
+    std::ifstream f(p);
+    std::stringstream s;
+    s << f.rdbuf();
+    return s.str();
+  };
+  return {WEXITSTATUS(status), slurp(out), slurp(err)};
+}
+
+std::string tempDir(const std::string& name) {
+  auto d = std::filesystem::temp_directory_path() / ("railcar_cli_" + std::to_string(::getpid()) + "_" + name);
+  std::filesystem::remove_all(d);
+  return d.string();
+}
+
+TEST(Cli, RunWritesTimeseriesAndSummaryWithContractKeys) {
+  const std::string out = tempDir("run");
+  const Result r = run("run --scenario bounce --duration-s 1.0 --quiet --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("Max. front center plate load"), std::string::npos);
+  std::ifstream csv(out + "/timeseries.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("time_s,carbody_lateral_in,", 0), 0u);
+  nlohmann::json j;
+  std::ifstream(out + "/summary.json") >> j;
+  for (const char* key : {"max_roll_pp_deg", "time_of_max_roll_s", "max_centerplate_front_lb",
+                          "max_centerplate_rear_lb", "first_centerplate_separation_s",
+                          "max_bolster_front_lateral_lb", "max_wheels_front_left_lb", "first_wheel_lift_s",
+                          "wheel_lift_durations_s", "spring_bottoming_events", "freight_lateral_pp_g",
+                          "freight_vertical_pp_g"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["run"]["speed_mph"], 60.0);
+}
+
+TEST(Cli, StaticJsonPrintsTheContractKeys) {
+  const Result r = run("static --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"carbody_z_in", "bolster_front_z_in", "bolster_rear_z_in", "truck_front_z_in",
+                          "truck_rear_z_in", "freight_z_in", "sidebearing_front_left_clearance_in"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_NEAR(j["truck_front_z_in"].get<double>(), -0.26554, 1e-5);
+}
+
+TEST(Cli, BadInputGivesClearErrorAndNonZeroExit) {
+  struct Case {
+    std::string args;
+    std::string message;   // expected stderr
+  };
+  const std::vector<Case> cases = {
+      {"run --speed-mph -3 --quiet", "railcar: error: --speed-mph: expected a positive number, got -3\n"},
+      {"run --vehicle /nonexistent.yaml", "railcar: error: /nonexistent.yaml: file: does not exist\n"},
+      {"run --scenario nosuch --quiet", ""},   // message checked for a prefix below
+      {"run --freight-location attic --quiet",
+       "railcar: error: --freight-location: expected one of: cg, roof, front_floor; got \"attic\"\n"},
+  };
+  for (const Case& c : cases) {
+    const Result r = run(c.args);
+    EXPECT_NE(r.exit_code, 0) << c.args;
+    if (!c.message.empty())
+      EXPECT_EQ(r.err, c.message) << c.args;
+    else
+      EXPECT_EQ(r.err.rfind("railcar: error: scenario \"nosuch\": no such file", 0), 0u) << r.err;
+  }
+  // impossible option values are refused by the parser, with a non-zero exit
+  EXPECT_NE(run("run --damping sticky").exit_code, 0);
+  EXPECT_NE(run("run --engine simbody").exit_code, 0);
+  EXPECT_NE(run("frobnicate").exit_code, 0);
+}
+
+TEST(Cli, EveryCommandHasHelp) {
+  for (const char* cmd : {"", "run", "static", "bench"}) {
+    const Result r = run(std::string(cmd) + " --help");
+    EXPECT_EQ(r.exit_code, 0) << cmd;
+    EXPECT_NE(r.out.find("--"), std::string::npos) << cmd;
+  }
+}
+
+}  // namespace
