@@ -6,7 +6,7 @@
 schema: railcar-scenario-1
 name: rocking
 speed_mph: 17.5                       # section 6.3: critical roll speed of the IIT model
-duration_s: 12.0                      # Table 3: max roll p-p at 8.6 s, wheel lift from 5.4 s
+duration_s: 15.0                      # Table 3: max roll p-p at 8.6 s, wheel lift from 5.4 s; our peak near 18 mph comes at 11.4 s
 output_interval_s: 0.005
 initial_equilibrium: track_at_start   # track_at_start | level_track (docs/model.md [choice 14])
 freight_location: roof                # cg | roof | front_floor | {lateral_in, longitudinal_in, vertical_in}; section 7.2 case 1
