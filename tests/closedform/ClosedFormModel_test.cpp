@@ -313,6 +313,38 @@ TEST(ClosedFormFreight, CushionAloneMatchesAnalyticResponse) {
   }
 }
 
+// ------------------------------------------------------------------ coupler input
+
+/// The longitudinal coupler (section 3.5; q2 equation m1 y1'' + KC (y1 - ys) + CC (y1' - ys') = 0)
+/// driven by ys = A sin(w t) from rest: the car body follows the undamped single-DOF solution
+/// y1 = A/(1 - r^2) (sin w t - r sin wn t), r = w/wn (the freight, 1/1373 of the mass, rides along).
+TEST(ClosedFormCoupler, CarBodyFollowsTheForcedOscillatorSolution) {
+  Fixture f = load("bounce");
+  f.vehicle.coupler.stiffness_lb_per_in = 50000.0;
+  f.scenario.track.amplitude_in = 0.0;
+  f.scenario.coupler.amplitude_in = 0.5;
+  f.scenario.coupler.frequency_hz = 0.8;
+  ClosedFormModel m = makeModel(f);
+  const Eigen::VectorXd q0 = m.staticEquilibrium(RailInputs{});
+  const double m1 = f.vehicle.carbodyMass() + f.vehicle.freightMass();
+  const double wn = std::sqrt(f.vehicle.coupler.stiffness_lb_per_in / m1);
+  const double w = 2 * M_PI * f.scenario.coupler.frequency_hz, r = w / wn;
+  const double A = f.scenario.coupler.amplitude_in;
+  double worst = 0.0;
+  solver::AdaptiveOptions ao;
+  ao.relative_tolerance = 1e-10;
+  ao.absolute_tolerance = 1e-12;
+  solver::integrateDopri5(
+      [&](double t, const Eigen::VectorXd& yy, Eigen::VectorXd& yd) { m.derivative(t, yy, yd); },
+      m.stateAtRest(q0), solver::OutputGrid{0.0, 4.0, 0.01}, ao, {},
+      [&](double t, const Eigen::VectorXd& yy) {
+        const double exact = A / (1 - r * r) * (std::sin(w * t) - r * std::sin(wn * t));
+        worst = std::max(worst, std::fabs(yy[Y1] - exact));
+      });
+  // tolerance: the freight on its cushion is not rigidly attached (m6/m1 = 7e-4)
+  EXPECT_LT(worst, 2e-3 * A / std::fabs(1 - r * r)) << "r = " << r;
+}
+
 // ------------------------------------------------------------------ clearance switches
 
 struct SwitchCase {
