@@ -16,6 +16,7 @@
 #include "model/VehicleLoader.h"
 #include "scenario/ScenarioLoader.h"
 #include "sim/Simulation.h"
+#include "support/ShippedModels.h"
 #include "solver/Integrators.h"
 
 namespace railcar::closedform {
@@ -26,17 +27,8 @@ enum Q : int {
   X4, Z4, PSI4, PHI4, ALPHA4, X5, Z5, PSI5, PHI5, ALPHA5, X6, Y6, Z6
 };
 
-struct Fixture {
-  VehicleParameters vehicle;
-  Scenario scenario;
-};
-
-Fixture load(const std::string& scenario_name) {
-  Fixture f;
-  f.vehicle = loadVehicle(resolveVehiclePath(""));
-  f.scenario = loadScenario(resolveScenarioPath(scenario_name), f.vehicle);
-  return f;
-}
+using Fixture = railcar::test_support::ShippedCase;
+Fixture load(const std::string& scenario_name) { return railcar::test_support::loadShipped(scenario_name); }
 
 ClosedFormModel makeModel(const Fixture& f) {
   return ClosedFormModel(f.vehicle, f.scenario, {f.vehicle.damping.model});

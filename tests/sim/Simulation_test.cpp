@@ -12,21 +12,13 @@
 #include "output/Summary.h"
 #include "scenario/ScenarioLoader.h"
 #include "solver/Integrators.h"
+#include "support/ShippedModels.h"
 
 namespace railcar {
 namespace {
 
-struct RunSetup {
-  VehicleParameters vehicle;
-  Scenario scenario;
-};
-
-RunSetup setup(const std::string& name) {
-  RunSetup s;
-  s.vehicle = loadVehicle(resolveVehiclePath(""));
-  s.scenario = loadScenario(resolveScenarioPath(name), s.vehicle);
-  return s;
-}
+using RunSetup = test_support::ShippedCase;
+RunSetup setup(const std::string& name) { return test_support::loadShipped(name); }
 
 nlohmann::json runSummary(const RunSetup& s, const IntegratorOptions& io) {
   auto engine = makeEngine("closedform", s.vehicle, s.scenario);
