@@ -17,13 +17,17 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
+# FFTW 3 (Debian libfftw3-dev): spectra and PSD (src/analysis/Spectrum.cpp)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 
 # ---- the model library: everything in src/ except the program's entry point
 file(GLOB_RECURSE RAILCAR_LIB_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
 list(FILTER RAILCAR_LIB_SOURCES EXCLUDE REGEX ".*/src/app/main\\.cpp$")
 add_library(railcar_core STATIC ${RAILCAR_LIB_SOURCES})
 target_include_directories(railcar_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(railcar_core PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads)
+target_link_libraries(railcar_core PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads
+  PkgConfig::FFTW3)
 target_compile_options(railcar_core PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(railcar_core PUBLIC
   RAILCAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -18,6 +18,15 @@ add_test(NAME closedform_generated_code_is_up_to_date
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/derive_closedform.py --check
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
+# The plotting tool (tools/plot.py, docs/plots.md) with Debian's python3-matplotlib: its error
+# paths and sweep/spectrum/compare figures on synthetic data, then a 0.5 s bounce run plotted by
+# plot.py and by `railcar run --plot` (every PNG checked).
+add_test(NAME plot_tool
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/test_plot.py ErrorPaths SyntheticFigures)
+add_test(NAME plot_run_bounce
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/test_plot.py --railcar $<TARGET_FILE:railcar> RunEndToEnd)
+set_tests_properties(plot_tool plot_run_bounce PROPERTIES TIMEOUT 300)
+
 # Benchmarks: built, not run by ctest (speed is measured, never asserted).
 find_package(benchmark REQUIRED)
 file(GLOB RAILCAR_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/*.cpp)

@@ -1,4 +1,7 @@
 #include "app/Cli.h"
+#include "app/Plotting.h"
+#include "app/ValidateCommand.h"
+#include "app/AnalysisCommands.h"
 
 #include <unistd.h>
 
@@ -118,6 +121,7 @@ struct RunOptions {
   IntegratorChoice integrator;
   std::string out;
   bool quiet = false;
+  bool plot = false;
 };
 
 int runCommand(const RunOptions& o) {
@@ -157,6 +161,7 @@ int runCommand(const RunOptions& o) {
             << r.series.channelNames().size() + 1 << " columns) and " << dir << "/summary.json\n"
             << std::fixed << std::setprecision(3) << "wall time " << r.wall_time_s << " s, "
             << r.evaluations << " force evaluations\n";
+  if (o.plot) plotRunDirectory(dir, std::cerr);  // never changes the exit code (docs/plots.md)
   return 0;
 }
 
@@ -272,11 +277,15 @@ int runCli(int argc, char** argv) {
   addIntegratorOptions(run_cmd, run.integrator);
   run_cmd->add_option("--out", run.out, "output directory (default: out/SCENARIO)");
   run_cmd->add_flag("--quiet", run.quiet, "no progress bar");
+  run_cmd->add_flag("--plot", run.plot, "then draw DIR/plots/*.png with tools/plot.py (needs python3-matplotlib)");
 
   StaticOptions st;
   auto* static_cmd = app.add_subcommand("static", "print the static equilibrium (level track)");
   addModelOptions(static_cmd, st.model, false);
   static_cmd->add_flag("--json", st.json, "print JSON");
+
+  ValidateOptions validate;
+  auto* validate_cmd = addValidateCommand(app, validate);
 
   BenchOptions bench;
   auto* bench_cmd = app.add_subcommand("bench", "wall time per simulated second of a scenario");
@@ -285,6 +294,8 @@ int runCli(int argc, char** argv) {
   bench_cmd->add_option("--repeat", bench.repeat, "runs; the best is reported")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+
+  AnalysisCommands analysis(app);   // spectrum, sweep, modes (app/AnalysisCommands.cpp)
 
   try {
     app.parse(argc, argv);
@@ -295,6 +306,8 @@ int runCli(int argc, char** argv) {
     if (*run_cmd) return runCommand(run);
     if (*static_cmd) return staticCommand(st);
     if (*bench_cmd) return benchCommand(bench);
+    if (*validate_cmd) return runValidateCommand(validate);
+    if (analysis.selected()) return analysis.run();
   } catch (const std::exception& e) {
     std::cerr << "railcar: error: " << e.what() << "\n";
     return 1;

@@ -145,6 +145,25 @@ std::optional<YAML::Node> YamlMap::value(const std::string& key) {
   return std::nullopt;
 }
 
+std::vector<std::pair<std::string, YamlMap>> YamlMap::entries(const std::string& key) {
+  std::vector<std::pair<std::string, YamlMap>> out;
+  const std::optional<YAML::Node> node = value(key);
+  if (!node) return out;
+  if (!node->IsMap() || node->size() == 0) {
+    reportError(key, "expected a mapping of named entries, got " + describe(*node));
+    return out;
+  }
+  for (auto it = node->begin(); it != node->end(); ++it) {
+    const std::string name = it->first.IsScalar() ? it->first.Scalar() : std::string("?");
+    if (!it->second.IsMap()) {
+      reportError(key + "." + name, "expected a mapping, got " + describe(it->second));
+      continue;
+    }
+    out.emplace_back(name, YamlMap(it->second, file_, field(key + "." + name)));
+  }
+  return out;
+}
+
 void YamlMap::requireSchema(const std::string& expected) {
   const std::optional<YAML::Node> node = value("schema");
   if (!node) throw InputError(file_, field("schema"), "missing required key");

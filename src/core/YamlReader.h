@@ -96,6 +96,10 @@ class YamlMap {
     return result;
   }
 
+  /// A required mapping whose keys are free names (e.g. the quantities of a
+  /// validation case), each holding a mapping: one YamlMap per entry, in file
+  /// order, with fields named "key.NAME.field". Errors are recorded as usual.
+  std::vector<std::pair<std::string, YamlMap>> entries(const std::string& key);
   /// The raw node of a required key, for values with a custom form; nullopt
   /// (and the "missing required key" error recorded) when the key is absent.
   std::optional<YAML::Node> value(const std::string& key);

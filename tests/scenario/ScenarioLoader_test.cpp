@@ -58,7 +58,7 @@ TEST(ScenarioLoader, RockingLoads) {
   EXPECT_EQ(s.name, "rocking");
   EXPECT_EQ(s.source_file, kRocking);
   EXPECT_DOUBLE_EQ(s.speed_mph, 17.5);
-  EXPECT_DOUBLE_EQ(s.duration_s, 12.0);
+  EXPECT_DOUBLE_EQ(s.duration_s, 15.0);
   EXPECT_DOUBLE_EQ(s.output_interval_s, 0.005);
   EXPECT_EQ(s.initial_equilibrium, InitialEquilibrium::TrackAtStart);
   EXPECT_EQ(s.track.stagger, JointStagger::HalfStaggered);
@@ -204,7 +204,7 @@ TEST_F(BadScenario, WrongSchema) {
 }
 
 TEST_F(BadScenario, MissingKey) {
-  EXPECT_EQ(errorOfEdit("duration_s: 12.0", "# duration_s"), message("duration_s", "missing required key"));
+  EXPECT_EQ(errorOfEdit("duration_s: 15.0", "# duration_s"), message("duration_s", "missing required key"));
   EXPECT_EQ(errorOfEdit("input_end_s: 0", "# input_end_s"), message("track.input_end_s", "missing required key"));
   EXPECT_EQ(errorOf(shipped_.substr(0, shipped_.find("coupler:"))), message("coupler", "missing required key"));
 }
@@ -223,7 +223,7 @@ TEST_F(BadScenario, UnknownKey) {
 TEST_F(BadScenario, WrongType) {
   EXPECT_EQ(errorOfEdit("speed_mph: 17.5", "speed_mph: fast"),
             message("speed_mph", "expected a positive number (mph), got \"fast\""));
-  EXPECT_EQ(errorOfEdit("duration_s: 12.0", "duration_s: [12]"),
+  EXPECT_EQ(errorOfEdit("duration_s: 15.0", "duration_s: [12]"),
             message("duration_s", "expected a positive number (s), got a list"));
   EXPECT_EQ(errorOfEdit("frequency_hz: 0", "frequency_hz: '0'"),
             message("coupler.frequency_hz", "expected a number >= 0 (Hz), got the string \"0\""));
@@ -232,12 +232,12 @@ TEST_F(BadScenario, WrongType) {
 TEST_F(BadScenario, Ranges) {
   EXPECT_EQ(errorOfEdit("speed_mph: 17.5", "speed_mph: 0"),
             message("speed_mph", "expected a positive number (mph), got 0"));
-  EXPECT_EQ(errorOfEdit("duration_s: 12.0", "duration_s: -1"),
+  EXPECT_EQ(errorOfEdit("duration_s: 15.0", "duration_s: -1"),
             message("duration_s", "expected a positive number (s), got -1"));
   EXPECT_EQ(errorOfEdit("output_interval_s: 0.005", "output_interval_s: 0"),
             message("output_interval_s", "expected a positive number (s), got 0"));
   EXPECT_EQ(errorOfEdit("output_interval_s: 0.005", "output_interval_s: 20"),
-            message("output_interval_s", "expected a positive number (s) no greater than duration_s = 12, got 20"));
+            message("output_interval_s", "expected a positive number (s) no greater than duration_s = 15, got 20"));
   EXPECT_EQ(errorOfEdit("amplitude_in: 0.75", "amplitude_in: -0.75"),
             message("track.amplitude_in", "expected a number >= 0 (in), got -0.75"));
   EXPECT_EQ(errorOfEdit("amplitude_ramp_in_per_s: 0", "amplitude_ramp_in_per_s: -2"),
@@ -258,7 +258,7 @@ TEST_F(BadScenario, Ranges) {
   const Scenario s = loadScenario(path_, boxcar());
   EXPECT_DOUBLE_EQ(s.coupler.amplitude_in, 0.5);
   EXPECT_DOUBLE_EQ(s.coupler.frequency_hz, 2.0);
-  EXPECT_DOUBLE_EQ(loadEdit("output_interval_s: 0.005", "output_interval_s: 12").output_interval_s, 12.0);
+  EXPECT_DOUBLE_EQ(loadEdit("output_interval_s: 0.005", "output_interval_s: 15").output_interval_s, 15.0);
 }
 
 TEST_F(BadScenario, BadEnum) {
@@ -315,7 +315,7 @@ TEST(ScenarioOverrides, Applied) {
   Scenario unchanged = loadScenario(kRocking, boxcar());
   applyScenarioOverrides(unchanged, std::nullopt, std::nullopt, "", boxcar());
   EXPECT_DOUBLE_EQ(unchanged.speed_mph, 17.5);
-  EXPECT_DOUBLE_EQ(unchanged.duration_s, 12.0);
+  EXPECT_DOUBLE_EQ(unchanged.duration_s, 15.0);
   EXPECT_EQ(unchanged.freight.name, "roof");
 }
 
@@ -336,7 +336,7 @@ TEST(ScenarioOverrides, Rejected) {
   // A rejected set of overrides changes nothing, even the valid ones.
   EXPECT_EQ(apply(30.0, 2.0, "attic").substr(0, 19), "--freight-location:");
   EXPECT_DOUBLE_EQ(s.speed_mph, 17.5);
-  EXPECT_DOUBLE_EQ(s.duration_s, 12.0);
+  EXPECT_DOUBLE_EQ(s.duration_s, 15.0);
   EXPECT_EQ(s.freight.name, "roof");
 }
 

@@ -1,0 +1,19 @@
+# Freight-element case 4 of section 7.2: bounce mode at 50 mph, freight at the car-body CG.
+schema: railcar-validation-1
+name: s72_case4_cg
+title: "Freight at the CG, bounce mode at 50 mph (section 7.2 case 4)"
+scenario: bounce
+speed_mph: 50
+critical_speed_search_mph: none
+duration_s: 3
+freight_location: cg
+spectrum_start_s: 0
+quantities:
+  freight_vertical_pp:
+    metric: summary:/freight_vertical_pp_g
+    paper: 1.3
+    paper_source: "section 7.2 case 4; Fig. 7-4b"
+    band_kind: relative
+    band: 0.30
+    expected: pass
+    reason: "bounce amplitude near resonance depends on the damping (choice 11); read from a plot"

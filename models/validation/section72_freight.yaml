@@ -1,0 +1,27 @@
+# Freight-element case 2 of section 7.2: rocking mode at 50 mph, freight near the roof.
+schema: railcar-validation-1
+name: s72_case2_roof
+title: "Freight near the roof, rocking mode at 50 mph (section 7.2 case 2; abstract)"
+scenario: rocking
+speed_mph: 50
+critical_speed_search_mph: none
+duration_s: 10
+freight_location: roof
+spectrum_start_s: 2
+quantities:
+  freight_lateral_pp:
+    metric: summary:/freight_lateral_pp_g
+    paper: 0.2
+    paper_source: "section 7.2 case 2; abstract; Fig. 7-3a"
+    band_kind: relative
+    band: 0.30
+    expected: pass
+    reason: "off resonance the response is set by stiffness and input, with the damping second; 30% for a value read from a plot through the overdamped cushion"
+  freight_lateral_frequency:
+    metric: spectrum:freight_lateral_accel_g:dominant_frequency_hz
+    paper: 2.0
+    paper_source: "section 7.2 case 2; abstract"
+    band_kind: relative
+    band: 0.10
+    expected: pass
+    reason: "forced response at V/RL = 1.88 Hz at 50 mph"

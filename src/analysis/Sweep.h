@@ -1,0 +1,88 @@
+#pragma once
+// Speed sweeps (docs/analysis.md): the same scenario at a list of speeds, each run on
+// its own engine (makeEngine), spread over worker threads. Each run is
+// independent and deterministic and its row is stored at its speed's index, so the
+// result does not depend on the number of threads.
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "model/VehicleParameters.h"
+#include "output/TimeSeries.h"
+#include "scenario/Scenario.h"
+#include "sim/Simulation.h"
+
+namespace railcar::analysis {
+
+/// Parses "LO:HI:STEP" (mph) into the speeds LO, LO + STEP, ... <= HI (within
+/// 1e-9 STEP, so 10:30:0.5 ends at 30), each rounded to 1e-9 mph. Throws
+/// railcar::Error, with `option` (e.g. "--speeds") leading the message:
+///   --speeds: expected LO:HI:STEP in mph (e.g. 10:30:0.5), got 'X'
+///   --speeds: 'X' is not a number
+///   --speeds: LO, HI and STEP must be positive, got 'X'
+///   --speeds: LO (30 mph) must not exceed HI (10 mph)
+///   --speeds: 'X' gives N runs; at most 1000 are allowed
+std::vector<double> parseSpeeds(const std::string& text, const std::string& option = "--speeds");
+
+constexpr std::size_t kMaxSweepRuns = 1000;
+
+/// Headline metrics of one run (docs/analysis.md "Sweep outputs").
+struct SweepRow {
+  double speed_mph = 0.0;
+  double max_roll_pp_deg = 0.0;             // summary max_roll_pp_deg
+  double time_of_max_roll_s = 0.0;          // (0 if the roll never changes)
+  double min_wheels_front_left_lb = 0.0;    // max unloading: min of the left-front two-wheel load
+  double wheel_lift_total_s = 0.0;          // sum of wheel_lift_durations_s
+  int wheel_lift_count = 0;                 // number of wheel-lift intervals
+  double max_centerplate_lb = 0.0;          // max of the front and rear center-plate loads
+  double max_wheel_load_lb = 0.0;           // max single-wheel load
+  double freight_lateral_pp_g = 0.0;
+  double freight_vertical_pp_g = 0.0;
+  double carbody_cg_lateral_pp_g = 0.0;
+  double carbody_cg_vertical_pp_g = 0.0;
+  long force_evaluations = 0;
+};
+
+struct SweepOptions {
+  std::string engine = "closedform";
+  IntegratorOptions integrator;
+  int jobs = 0;                             // worker threads; <= 0: std::thread::hardware_concurrency()
+  std::optional<double> duration_s;         // override of the scenario's duration
+};
+
+struct SweepResult {
+  std::string scenario;
+  std::string engine;
+  double duration_s = 0.0;
+  int jobs = 0;                             // threads actually used
+  std::vector<SweepRow> rows;               // in the order of the speeds
+  double critical_speed_mph = 0.0;          // speed of the maximum max_roll_pp_deg (first if tied)
+  double wall_time_s = 0.0;
+};
+
+/// Called (from worker threads, serialized) with the fraction of all the work done
+/// (0..1) and the number of finished runs.
+using SweepProgress = std::function<void(double fraction, std::size_t runs_done, std::size_t runs_total)>;
+
+/// Runs `scenario` at every speed. Throws railcar::Error naming the speed if a run
+/// fails (the first failure in speed order).
+SweepResult runSweep(const VehicleParameters& vehicle, const Scenario& scenario, const std::vector<double>& speeds_mph,
+                     const SweepOptions& options, const SweepProgress& progress = {});
+
+/// The metrics of one run: its summary (computeSummary's keys) and, for the minimum
+/// of wheels_front_left_lb, its time series.
+SweepRow sweepRow(double speed_mph, const TimeSeries& series, const nlohmann::json& summary);
+
+/// sweep.json: {"critical_speed_mph", "scenario", "engine", "duration_s", "jobs",
+/// "rows": [{"speed_mph", "max_roll_pp_deg", ...}]}.
+nlohmann::json sweepJson(const SweepResult& r);
+/// sweep.csv: header of the row keys (units in the names), one line per speed;
+/// numbers round-trip exactly.
+std::string sweepCsv(const SweepResult& r);
+/// The table printed on the terminal.
+std::string formatSweepTable(const SweepResult& r);
+
+}  // namespace railcar::analysis

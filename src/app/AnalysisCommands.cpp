@@ -1,0 +1,413 @@
+#include "app/AnalysisCommands.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <optional>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "analysis/Modes.h"
+#include "analysis/Spectrum.h"
+#include "analysis/Sweep.h"
+#include "core/Error.h"
+#include "model/VehicleLoader.h"
+#include "output/CsvWriter.h"
+#include "scenario/ScenarioLoader.h"
+#include "sim/Simulation.h"
+
+namespace railcar::app {
+
+namespace {
+
+std::string num(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+bool parseDouble(const std::string& f, double& v) {
+  const char* b = f.data();
+  const char* e = b + f.size();
+  const auto r = std::from_chars(b, e, v);
+  return !f.empty() && r.ec == std::errc() && r.ptr == e && std::isfinite(v);
+}
+
+struct Band {
+  double lo_hz, hi_hz;
+};
+
+/// "LO:HI" in Hz, 0 <= LO < HI <= Nyquist.
+Band parseBand(const std::string& text, double nyquist_hz) {
+  const std::size_t c = text.find(':');
+  double lo = 0.0, hi = 0.0;
+  if (c == std::string::npos || text.find(':', c + 1) != std::string::npos || !parseDouble(text.substr(0, c), lo) ||
+      !parseDouble(text.substr(c + 1), hi))
+    throw Error("--band: expected LO:HI in Hz (e.g. 0.5:20), got '" + text + "'");
+  if (!(lo >= 0.0) || !(hi > lo)) throw Error("--band: need 0 <= LO < HI, got '" + text + "'");
+  if (hi > nyquist_hz * (1.0 + 1e-12))
+    throw Error("--band: HI (" + num(hi) + " Hz) is above the Nyquist frequency (" + num(nyquist_hz) + " Hz)");
+  return {lo, hi};
+}
+
+std::string psdUnit(const std::string& unit) { return unit.empty() ? "unit^2/Hz" : unit + "^2/Hz"; }
+
+/// Progress on stderr when it is a terminal.
+bool showProgress(bool quiet) { return !quiet && isatty(STDERR_FILENO); }
+
+struct ModelChoice {
+  std::string vehicle;
+  std::string scenario = "rocking";
+  std::string freight_location;
+  std::string engine = "closedform";
+  std::string damping;
+};
+
+void addModelChoice(CLI::App* cmd, ModelChoice& m, bool with_damping) {
+  cmd->add_option("--vehicle", m.vehicle, "vehicle file (default: models/boxcar70.yaml)");
+  cmd->add_option("--scenario", m.scenario, "scenario name in models/scenarios (rocking, bounce) or a scenario file")
+      ->capture_default_str();
+  cmd->add_option("--freight-location", m.freight_location,
+                  "freight element on the car body: cg | roof | front_floor (default: the scenario's)");
+  cmd->add_option("--engine", m.engine, "dynamics engine (any name railcar run accepts)")->capture_default_str();
+  if (with_damping)
+    cmd->add_option("--damping", m.damping,
+                    "truck damping: viscous | coulomb (default: the vehicle file's damping.model)")
+        ->check(CLI::IsMember({"viscous", "coulomb"}));
+}
+
+}  // namespace
+
+struct AnalysisCommands::State {
+  CLI::App* spectrum = nullptr;
+  CLI::App* sweep = nullptr;
+  CLI::App* modes = nullptr;
+
+  struct {
+    std::string run;
+    std::string channel;
+    std::string band;
+    std::optional<double> segment_s;
+    std::optional<double> period_s;
+    double t_start_s = 0.0;
+    bool json = false;
+  } sp;
+
+  struct {
+    ModelChoice model;
+    std::string speeds;
+    int jobs = 0;
+    std::optional<double> duration_s;
+    std::string out;
+    double rtol = 1e-7;
+    bool quiet = false;
+  } sw;
+
+  struct {
+    ModelChoice model;
+    std::optional<double> speed_mph;
+    std::optional<double> angle_length_in;
+    bool json = false;
+  } mo;
+
+  int runSpectrum();
+  int runSweep();
+  int runModes();
+};
+
+AnalysisCommands::AnalysisCommands(CLI::App& app) : s_(std::make_unique<State>()) {
+  State& s = *s_;
+  // ------------------------------------------------------------ spectrum
+  s.spectrum = app.add_subcommand(
+      "spectrum",
+      "amplitude spectrum, Welch PSD, dominant frequency and band RMS of one channel of a run; the paper's "
+      "FREQ Fourier series with --period-s (docs/analysis.md)");
+  s.spectrum->add_option("--run", s.sp.run, "run directory holding timeseries.csv (or the CSV file itself)")
+      ->required();
+  s.spectrum->add_option("--channel", s.sp.channel, "channel name, e.g. freight_lateral_accel_g")->required();
+  s.spectrum->add_option("--band", s.sp.band, "RMS band LO:HI, Hz (default: the whole PSD)");
+  s.spectrum->add_option("--segment-s", s.sp.segment_s,
+                         "Welch segment length, s (default: 2/5 of the record: 4 half-overlapping segments)");
+  s.spectrum->add_option("--period-s", s.sp.period_s,
+                         "period tau, s: also the Fourier series (FREQ/DFSRIE) of [t-start, t-start + tau)");
+  s.spectrum->add_option("--t-start-s", s.sp.t_start_s, "analyse the record from this time on, s")
+      ->capture_default_str();
+  s.spectrum->add_flag("--json", s.sp.json, "print JSON");
+
+  // ------------------------------------------------------------ sweep
+  s.sweep = app.add_subcommand(
+      "sweep", "run a scenario at a list of speeds in parallel; write DIR/sweep.csv and DIR/sweep.json with the "
+               "critical speed (maximum roll peak to peak)");
+  addModelChoice(s.sweep, s.sw.model, true);
+  s.sweep->add_option("--speeds", s.sw.speeds, "speeds LO:HI:STEP, mph (e.g. 10:30:0.5; at most 1000 runs)")
+      ->required();
+  s.sweep->add_option("--jobs", s.sw.jobs, "parallel runs (default: the number of cores)")
+      ->check(CLI::PositiveNumber);
+  s.sweep->add_option("--duration-s", s.sw.duration_s, "simulated time per run, s (default: the scenario's)");
+  s.sweep->add_option("--rtol", s.sw.rtol, "dopri5 relative tolerance (absolute = rtol/100)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  s.sweep->add_option("--out", s.sw.out, "output directory (default: out/sweep-SCENARIO)");
+  s.sweep->add_flag("--quiet", s.sw.quiet, "no progress bar");
+
+  // ------------------------------------------------------------ modes
+  s.modes = app.add_subcommand(
+      "modes", "linear modes about the static equilibrium on level track (viscous damping): frequency, damping "
+               "ratio, dominant DOFs");
+  addModelChoice(s.modes, s.mo.model, false);
+  s.modes->add_option("--speed-mph", s.mo.speed_mph,
+                      "speed that sets the C-1 equivalent viscous damping, mph (default: the scenario's)");
+  s.modes->add_option("--angle-length-in", s.mo.angle_length_in,
+                      "one length for every angle in the mode shapes, in (e.g. 60, the car-body half-width; "
+                      "default: each body's radius of gyration about the axis)")
+      ->check(CLI::PositiveNumber);
+  s.modes->add_flag("--json", s.mo.json, "print JSON");
+}
+
+AnalysisCommands::~AnalysisCommands() = default;
+
+bool AnalysisCommands::selected() const {
+  return s_->spectrum->parsed() || s_->sweep->parsed() || s_->modes->parsed();
+}
+
+int AnalysisCommands::run() {
+  if (s_->spectrum->parsed()) return s_->runSpectrum();
+  if (s_->sweep->parsed()) return s_->runSweep();
+  if (s_->modes->parsed()) return s_->runModes();
+  return 1;
+}
+
+// ------------------------------------------------------------------ spectrum
+int AnalysisCommands::State::runSpectrum() {
+  namespace fs = std::filesystem;
+  const std::string path = fs::is_directory(sp.run) ? (fs::path(sp.run) / "timeseries.csv").string() : sp.run;
+  if (!fs::exists(path)) throw Error("--run: no file '" + path + "'");
+  const TimeSeries ts = readTimeSeriesCsv(path);
+  if (!ts.has(sp.channel))
+    throw Error("--channel: no channel '" + sp.channel + "' in " + path + " (its header line lists the channels)");
+  const auto& t_all = ts.time();
+  const auto& x_all = ts.column(sp.channel);
+  if (t_all.size() < 16) throw Error("--run: " + path + " has " + std::to_string(t_all.size()) + " samples; at least 16 are needed");
+  const double dt = (t_all.back() - t_all.front()) / static_cast<double>(t_all.size() - 1);
+  for (std::size_t i = 1; i < t_all.size(); ++i)
+    if (std::fabs(t_all[i] - t_all[i - 1] - dt) > 1e-6 * dt)
+      throw Error("--run: " + path + " is not uniformly sampled (step " + num(t_all[i] - t_all[i - 1]) + " s at t = " +
+                  num(t_all[i]) + " s, mean " + num(dt) + " s)");
+  const double fs_hz = 1.0 / dt;
+  if (!(sp.t_start_s >= 0.0)) throw Error("--t-start-s: expected a time >= 0 s, got " + num(sp.t_start_s));
+  std::size_t i0 = 0;
+  while (i0 < t_all.size() && t_all[i0] < sp.t_start_s - 1e-9 * dt) ++i0;
+  if (t_all.size() - i0 < 16)
+    throw Error("--t-start-s: " + num(sp.t_start_s) + " s leaves " + std::to_string(t_all.size() - i0) +
+                " samples; at least 16 are needed (the record ends at " + num(t_all.back()) + " s)");
+  const std::vector<double> t(t_all.begin() + static_cast<long>(i0), t_all.end());
+  const std::vector<double> x(x_all.begin() + static_cast<long>(i0), x_all.end());
+  const double record_s = t.back() - t.front() + dt;
+
+  std::size_t seg = 0;
+  if (sp.segment_s) {
+    if (!(*sp.segment_s > 0.0)) throw Error("--segment-s: expected a positive length, got " + num(*sp.segment_s));
+    seg = static_cast<std::size_t>(std::llround(*sp.segment_s * fs_hz));
+    if (seg > x.size())
+      throw Error("--segment-s: " + num(*sp.segment_s) + " s is longer than the record analysed (" + num(record_s) +
+                  " s from --t-start-s " + num(t.front()) + " s)");
+    if (seg < 8)
+      throw Error("--segment-s: " + num(*sp.segment_s) + " s holds fewer than 8 samples (sample interval " + num(dt) +
+                  " s)");
+  }
+  std::optional<Band> band;
+  if (!sp.band.empty()) band = parseBand(sp.band, 0.5 * fs_hz);
+
+  const std::string unit = analysis::channelUnit(sp.channel);
+  const auto amp = analysis::amplitudeSpectrum(x, fs_hz);
+  const auto dom = analysis::dominantComponent(x, fs_hz);
+  const auto psd = analysis::welchPsd(x, fs_hz, seg);
+  double rms = 0.0;
+  if (band) {
+    try {
+      rms = analysis::bandRms(psd, band->lo_hz, band->hi_hz);
+    } catch (const Error&) {
+      throw Error("--band: no PSD bin in " + sp.band + " Hz (resolution " + num(psd.resolution_hz) +
+                  " Hz); widen the band or use a longer --segment-s");
+    }
+  } else {
+    rms = analysis::totalRms(psd);
+  }
+  double mean = 0.0;
+  for (double v : x) mean += v;
+  mean /= static_cast<double>(x.size());
+
+  std::optional<analysis::FourierSeries> series;
+  if (sp.period_s) {
+    if (!(*sp.period_s > 0.0)) throw Error("--period-s: expected a positive period, got " + num(*sp.period_s));
+    if (t.front() + *sp.period_s > t.back() + dt * (1.0 + 1e-6))
+      throw Error("--period-s: the period [" + num(t.front()) + ", " + num(t.front() + *sp.period_s) +
+                  ") s does not fit in the record (it ends at " + num(t.back()) + " s)");
+    if (*sp.period_s * fs_hz < 4.0)
+      throw Error("--period-s: " + num(*sp.period_s) + " s holds fewer than 4 samples (sample interval " + num(dt) + " s)");
+    series = analysis::fourierSeriesOfPeriod(t, x, t.front(), *sp.period_s);
+  }
+
+  nlohmann::json j;
+  j["file"] = path;
+  j["channel"] = sp.channel;
+  j["unit"] = unit;
+  j["t_start_s"] = t.front();
+  j["record_s"] = record_s;
+  j["samples"] = x.size();
+  j["sample_rate_hz"] = fs_hz;
+  j["mean"] = mean;
+  j["dominant_frequency_hz"] = dom.frequency_hz;
+  j["dominant_amplitude"] = dom.amplitude;
+  j["dominant_amplitude_unit"] = unit;
+  j["rms"] = rms;
+  j["rms_unit"] = unit;
+  j["rms_band_hz"] = band ? nlohmann::json::array({band->lo_hz, band->hi_hz})
+                          : nlohmann::json::array({0.0, psd.frequency_hz.back()});
+  j["psd"] = {{"frequency_hz", psd.frequency_hz},
+              {"density", psd.density},
+              {"unit", psdUnit(unit)},
+              {"window", "hann"},
+              {"overlap", 0.5},
+              {"detrend", "mean of each segment"},
+              {"one_sided", true},
+              {"segment_s", static_cast<double>(psd.segment_samples) * dt},
+              {"segment_samples", psd.segment_samples},
+              {"segments", psd.segments},
+              {"resolution_hz", psd.resolution_hz}};
+  j["amplitude_spectrum"] = {{"frequency_hz", amp.frequency_hz},
+                             {"amplitude", amp.amplitude},
+                             {"unit", unit},
+                             {"window", "hann, coherent gain corrected"}};
+  if (series) {
+    j["fourier_series"] = {{"period_s", series->period_s},
+                           {"t_start_s", t.front()},
+                           {"samples", series->samples},
+                           {"a0_over_2", 0.5 * series->a0},
+                           {"frequency_hz", series->frequency_hz},
+                           {"a", series->a},
+                           {"b", series->b},
+                           {"amplitude", series->amplitude},
+                           {"amplitude_unit", unit},
+                           {"psd", series->psd},
+                           {"psd_unit", psdUnit(unit) + " (the paper's FREQ: amplitude^2 / df, df = 1/tau)"}};
+  }
+  if (sp.json) {
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << "railcar spectrum: " << sp.channel << " of " << path << ", " << num(t.front()) << " to "
+            << num(t.back()) << " s (" << x.size() << " samples at " << num(fs_hz) << " Hz)\n\n"
+            << "  dominant frequency      " << std::setprecision(5) << dom.frequency_hz << " Hz\n"
+            << "  dominant amplitude      " << dom.amplitude << " " << unit << "\n"
+            << "  rms                     " << rms << " " << unit << " ("
+            << (band ? "band " + sp.band + " Hz" : std::string("all frequencies")) << ")\n"
+            << "  mean                    " << mean << " " << unit << "\n"
+            << "  Welch PSD               Hann window, 50% overlap, " << psd.segments << " segments of "
+            << num(static_cast<double>(psd.segment_samples) * dt) << " s, resolution " << num(psd.resolution_hz)
+            << " Hz\n\n";
+  const double fmax = band ? band->hi_hz : std::min(psd.frequency_hz.back(), 10.0);
+  std::cout << std::setw(14) << "frequency Hz" << std::setw(18) << ("PSD " + psdUnit(unit)) << "\n";
+  for (std::size_t k = 0; k < psd.frequency_hz.size() && psd.frequency_hz[k] <= fmax + 1e-12; ++k)
+    std::cout << std::fixed << std::setprecision(4) << std::setw(14) << psd.frequency_hz[k] << std::scientific
+              << std::setprecision(4) << std::setw(18) << psd.density[k] << "\n";
+  std::cout << std::defaultfloat;
+  if (series) {
+    std::cout << "\nFourier series of one period (FREQ/DFSRIE), tau = " << series->period_s << " s, "
+              << series->samples << " points; a0/2 = " << 0.5 * series->a0 << " " << unit << "\n"
+              << std::setw(14) << "frequency Hz" << std::setw(16) << ("amplitude " + unit) << std::setw(18)
+              << ("PSD " + psdUnit(unit)) << "\n";
+    for (std::size_t k = 0; k < series->frequency_hz.size() && series->frequency_hz[k] <= fmax + 1e-12; ++k)
+      std::cout << std::fixed << std::setprecision(4) << std::setw(14) << series->frequency_hz[k] << std::setw(16)
+                << series->amplitude[k] << std::setw(18) << series->psd[k] << "\n";
+    std::cout << std::defaultfloat;
+  }
+  return 0;
+}
+
+// ------------------------------------------------------------------ sweep
+int AnalysisCommands::State::runSweep() {
+  const std::vector<double> speeds = analysis::parseSpeeds(sw.speeds, "--speeds");
+  VehicleParameters vehicle = loadVehicle(resolveVehiclePath(sw.model.vehicle));
+  if (sw.model.damping == "viscous") vehicle.damping.model = DampingModel::Viscous;
+  if (sw.model.damping == "coulomb") vehicle.damping.model = DampingModel::Coulomb;
+  Scenario scenario = loadScenario(resolveScenarioPath(sw.model.scenario), vehicle);
+  applyScenarioOverrides(scenario, std::nullopt, std::nullopt, sw.model.freight_location, vehicle);
+
+  analysis::SweepOptions o;
+  o.engine = sw.model.engine;
+  o.jobs = sw.jobs;
+  o.duration_s = sw.duration_s;
+  o.integrator.relative_tolerance = sw.rtol;
+  o.integrator.absolute_tolerance = sw.rtol * 1e-2;
+  analysis::SweepProgress progress;
+  if (showProgress(sw.quiet))
+    progress = [](double fraction, std::size_t done, std::size_t total) {
+      const int width = 30;
+      const int filled = static_cast<int>(fraction * width + 0.5);
+      std::fprintf(stderr, "\r[%s%s] %3.0f%%  %zu/%zu runs", std::string(filled, '#').c_str(),
+                   std::string(width - filled, '-').c_str(), 100.0 * fraction, done, total);
+      if (done == total) std::fprintf(stderr, "\n");
+      std::fflush(stderr);
+    };
+  const std::string dir = sw.out.empty() ? "out/sweep-" + scenario.name : sw.out;
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw Error("--out: cannot create directory '" + dir + "': " + ec.message());
+
+  const analysis::SweepResult r = analysis::runSweep(vehicle, scenario, speeds, o, progress);
+  nlohmann::json j = analysis::sweepJson(r);
+  j["vehicle_file"] = vehicle.source_file;
+  j["scenario_file"] = scenario.source_file;
+  j["freight_location"] = scenario.freight.name;
+  j["damping"] = vehicle.damping.model == DampingModel::Coulomb ? "coulomb" : "viscous";
+  j["rtol"] = sw.rtol;
+  writeTextFileAtomically(dir + "/sweep.csv", analysis::sweepCsv(r));
+  writeTextFileAtomically(dir + "/sweep.json", j.dump(2) + "\n");
+  std::cout << "railcar sweep: " << r.scenario << ", " << speeds.size() << " speeds, " << r.duration_s
+            << " s each, engine " << r.engine << ", " << r.jobs << " jobs\n\n"
+            << analysis::formatSweepTable(r) << "wrote " << dir << "/sweep.csv and " << dir << "/sweep.json\n"
+            << std::fixed << std::setprecision(1) << "wall time " << r.wall_time_s << " s\n";
+  return 0;
+}
+
+// ------------------------------------------------------------------ modes
+int AnalysisCommands::State::runModes() {
+  VehicleParameters vehicle = loadVehicle(resolveVehiclePath(mo.model.vehicle));
+  vehicle.damping.model = DampingModel::Viscous;   // a Coulomb wedge has no linearization
+  Scenario scenario = loadScenario(resolveScenarioPath(mo.model.scenario), vehicle);
+  applyScenarioOverrides(scenario, mo.speed_mph, std::nullopt, mo.model.freight_location, vehicle);
+  const Scenario level = analysis::levelTrackScenario(scenario);
+  auto engine = makeEngine(mo.model.engine, vehicle, level);
+  analysis::ModesOptions opt;
+  if (mo.angle_length_in)
+    opt.angle_length_in = *mo.angle_length_in;
+  else
+    opt.coordinate_scale_in = analysis::radiusOfGyrationScales(vehicle);
+  const analysis::ModesResult r = analysis::computeModes(*engine, opt);
+  if (mo.json) {
+    nlohmann::json j = analysis::modesJson(r);
+    j["engine"] = engine->name();
+    j["vehicle_file"] = vehicle.source_file;
+    j["freight_location"] = scenario.freight.name;
+    j["damping"] = "viscous";
+    j["damping_speed_mph"] = scenario.speed_mph;
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << "railcar modes: engine " << engine->name() << ", linearized about the static equilibrium on level "
+            << "track; viscous damping (C-1 at " << scenario.speed_mph << " mph), freight at "
+            << scenario.freight.name << "\n\n"
+            << analysis::formatModesTable(r);
+  return 0;
+}
+
+}  // namespace railcar::app

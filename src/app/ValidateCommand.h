@@ -1,0 +1,26 @@
+#pragma once
+// `railcar validate`: the validation suite (src/validation/) on the command line.
+#include <string>
+
+namespace CLI {
+class App;
+}
+
+namespace railcar::app {
+
+struct ValidateOptions {
+  std::string vehicle;                 // empty: models/boxcar70.yaml
+  std::string engine = "closedform";
+  std::string cases;                   // empty: models/validation
+  std::string report;                  // empty: no report; else DIR/validation.md + DIR/validation.json
+  bool json = false;
+  int jobs = 0;
+};
+
+/// Adds the subcommand to `app`; the options live in `options`.
+CLI::App* addValidateCommand(CLI::App& app, ValidateOptions& options);
+
+/// Runs it: exit code 0 if every quantity expected to pass did, 1 otherwise.
+int runValidateCommand(const ValidateOptions& options);
+
+}  // namespace railcar::app
