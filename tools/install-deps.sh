@@ -10,6 +10,7 @@ PACKAGES=(
   nlohmann-json3-dev   # nlohmann/json 3.11: summary.json and --json outputs
   libgtest-dev         # GoogleTest: test suite
   libbenchmark-dev     # Google Benchmark: wall time per simulated second
+  libsimbody-dev       # Simbody 3.7: the multibody engine (--engine simbody)
   libfftw3-dev         # FFTW 3.3: spectra and PSD (railcar spectrum)
   python3 python3-sympy  # closed-form generator (tools/derive_closedform.py) and its up-to-date test
   python3-matplotlib python3-numpy  # figures: tools/plot.py, railcar run --plot, and their tests
