@@ -1,23 +1,17 @@
 #include "analysis/Compare.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
 #include "core/Error.h"
+#include "core/NumberText.h"
 
 namespace railcar::analysis {
 
 namespace {
-
-std::string number(double x) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, x);
-  return std::string(buf, r.ptr);
-}
-
+std::string number(double x) { return roundTripText(x); }
 }  // namespace
 
 Comparison compareSeries(const TimeSeries& a, const TimeSeries& b, const std::string& label_a,

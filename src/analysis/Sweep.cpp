@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "core/Error.h"
+#include "core/NumberText.h"
 #include "output/Summary.h"
 #include "scenario/ScenarioLoader.h"
 
@@ -26,19 +27,11 @@ std::string num(double v) {
 }
 
 /// Shortest round-trip text of a double.
-std::string exact(double v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
+std::string exact(double v) { return roundTripText(v); }
 
 double parseNumber(const std::string& field, const std::string& option) {
   double v = 0.0;
-  const char* b = field.data();
-  const char* e = b + field.size();
-  const auto r = std::from_chars(b, e, v);
-  if (field.empty() || r.ec != std::errc() || r.ptr != e || !std::isfinite(v))
-    throw Error(option + ": '" + field + "' is not a number");
+  if (!parseFiniteNumber(field, v)) throw Error(option + ": '" + field + "' is not a number");
   return v;
 }
 

@@ -16,9 +16,11 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/Modes.h"
+#include "app/CommonOptions.h"
 #include "analysis/Spectrum.h"
 #include "analysis/Sweep.h"
 #include "core/Error.h"
+#include "core/NumberText.h"
 #include "model/VehicleLoader.h"
 #include "output/CsvWriter.h"
 #include "scenario/ScenarioLoader.h"
@@ -34,12 +36,7 @@ std::string num(double v) {
   return s.str();
 }
 
-bool parseDouble(const std::string& f, double& v) {
-  const char* b = f.data();
-  const char* e = b + f.size();
-  const auto r = std::from_chars(b, e, v);
-  return !f.empty() && r.ec == std::errc() && r.ptr == e && std::isfinite(v);
-}
+bool parseDouble(const std::string& f, double& v) { return parseFiniteNumber(f, v); }
 
 struct Band {
   double lo_hz, hi_hz;
@@ -60,30 +57,6 @@ Band parseBand(const std::string& text, double nyquist_hz) {
 
 std::string psdUnit(const std::string& unit) { return unit.empty() ? "unit^2/Hz" : unit + "^2/Hz"; }
 
-/// Progress on stderr when it is a terminal.
-bool showProgress(bool quiet) { return !quiet && isatty(STDERR_FILENO); }
-
-struct ModelChoice {
-  std::string vehicle;
-  std::string scenario = "rocking";
-  std::string freight_location;
-  std::string engine = "closedform";
-  std::string damping;
-};
-
-void addModelChoice(CLI::App* cmd, ModelChoice& m, bool with_damping) {
-  cmd->add_option("--vehicle", m.vehicle, "vehicle file (default: models/boxcar70.yaml)");
-  cmd->add_option("--scenario", m.scenario, "scenario name in models/scenarios (rocking, bounce) or a scenario file")
-      ->capture_default_str();
-  cmd->add_option("--freight-location", m.freight_location,
-                  "freight element on the car body: cg | roof | front_floor (default: the scenario's)");
-  cmd->add_option("--engine", m.engine, "dynamics engine (any name railcar run accepts)")->capture_default_str();
-  if (with_damping)
-    cmd->add_option("--damping", m.damping,
-                    "truck damping: viscous | coulomb (default: the vehicle file's damping.model)")
-        ->check(CLI::IsMember({"viscous", "coulomb"}));
-}
-
 }  // namespace
 
 struct AnalysisCommands::State {
@@ -102,18 +75,16 @@ struct AnalysisCommands::State {
   } sp;
 
   struct {
-    ModelChoice model;
+    ModelOptions model;
     std::string speeds;
     int jobs = 0;
-    std::optional<double> duration_s;
     std::string out;
     double rtol = 1e-7;
     bool quiet = false;
   } sw;
 
   struct {
-    ModelChoice model;
-    std::optional<double> speed_mph;
+    ModelOptions model;
     std::optional<double> angle_length_in;
     bool json = false;
   } mo;
@@ -146,12 +117,11 @@ AnalysisCommands::AnalysisCommands(CLI::App& app) : s_(std::make_unique<State>()
   s.sweep = app.add_subcommand(
       "sweep", "run a scenario at a list of speeds in parallel; write DIR/sweep.csv and DIR/sweep.json with the "
                "critical speed (maximum roll peak to peak)");
-  addModelChoice(s.sweep, s.sw.model, true);
+  addModelOptions(s.sweep, s.sw.model, ModelOptionSet{/*speed=*/false, /*duration=*/true, /*damping=*/true});
   s.sweep->add_option("--speeds", s.sw.speeds, "speeds LO:HI:STEP, mph (e.g. 10:30:0.5; at most 1000 runs)")
       ->required();
   s.sweep->add_option("--jobs", s.sw.jobs, "parallel runs (default: the number of cores)")
       ->check(CLI::PositiveNumber);
-  s.sweep->add_option("--duration-s", s.sw.duration_s, "simulated time per run, s (default: the scenario's)");
   s.sweep->add_option("--rtol", s.sw.rtol, "dopri5 relative tolerance (absolute = rtol/100)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
@@ -162,9 +132,8 @@ AnalysisCommands::AnalysisCommands(CLI::App& app) : s_(std::make_unique<State>()
   s.modes = app.add_subcommand(
       "modes", "linear modes about the static equilibrium on level track (viscous damping): frequency, damping "
                "ratio, dominant DOFs");
-  addModelChoice(s.modes, s.mo.model, false);
-  s.modes->add_option("--speed-mph", s.mo.speed_mph,
-                      "speed that sets the C-1 equivalent viscous damping, mph (default: the scenario's)");
+  // --speed-mph sets the speed of the C-1 equivalent viscous damping (default: the scenario's)
+  addModelOptions(s.modes, s.mo.model, ModelOptionSet{/*speed=*/true, /*duration=*/false, /*damping=*/false});
   s.modes->add_option("--angle-length-in", s.mo.angle_length_in,
                       "one length for every angle in the mode shapes, in (e.g. 60, the car-body half-width; "
                       "default: each body's radius of gyration about the axis)")
@@ -336,27 +305,20 @@ int AnalysisCommands::State::runSpectrum() {
 // ------------------------------------------------------------------ sweep
 int AnalysisCommands::State::runSweep() {
   const std::vector<double> speeds = analysis::parseSpeeds(sw.speeds, "--speeds");
-  VehicleParameters vehicle = loadVehicle(resolveVehiclePath(sw.model.vehicle));
-  if (sw.model.damping == "viscous") vehicle.damping.model = DampingModel::Viscous;
-  if (sw.model.damping == "coulomb") vehicle.damping.model = DampingModel::Coulomb;
-  Scenario scenario = loadScenario(resolveScenarioPath(sw.model.scenario), vehicle);
-  applyScenarioOverrides(scenario, std::nullopt, std::nullopt, sw.model.freight_location, vehicle);
+  const Loaded model = loadModel(sw.model);
+  const VehicleParameters& vehicle = model.vehicle;
+  const Scenario& scenario = model.scenario;
 
   analysis::SweepOptions o;
   o.engine = sw.model.engine;
   o.jobs = sw.jobs;
-  o.duration_s = sw.duration_s;
   o.integrator.relative_tolerance = sw.rtol;
   o.integrator.absolute_tolerance = sw.rtol * 1e-2;
   analysis::SweepProgress progress;
-  if (showProgress(sw.quiet))
-    progress = [](double fraction, std::size_t done, std::size_t total) {
-      const int width = 30;
-      const int filled = static_cast<int>(fraction * width + 0.5);
-      std::fprintf(stderr, "\r[%s%s] %3.0f%%  %zu/%zu runs", std::string(filled, '#').c_str(),
-                   std::string(width - filled, '-').c_str(), 100.0 * fraction, done, total);
-      if (done == total) std::fprintf(stderr, "\n");
-      std::fflush(stderr);
+  const ProgressBar bar(sw.quiet);
+  if (bar.enabled())
+    progress = [&bar](double fraction, std::size_t done, std::size_t total) {
+      bar.draw(done == total ? 1.0 : fraction, std::to_string(done) + "/" + std::to_string(total) + " runs");
     };
   const std::string dir = sw.out.empty() ? "out/sweep-" + scenario.name : sw.out;
   std::error_code ec;
@@ -368,7 +330,7 @@ int AnalysisCommands::State::runSweep() {
   j["vehicle_file"] = vehicle.source_file;
   j["scenario_file"] = scenario.source_file;
   j["freight_location"] = scenario.freight.name;
-  j["damping"] = vehicle.damping.model == DampingModel::Coulomb ? "coulomb" : "viscous";
+  j["damping"] = dampingName(vehicle.damping.model);
   j["rtol"] = sw.rtol;
   writeTextFileAtomically(dir + "/sweep.csv", analysis::sweepCsv(r));
   writeTextFileAtomically(dir + "/sweep.json", j.dump(2) + "\n");
@@ -381,10 +343,11 @@ int AnalysisCommands::State::runSweep() {
 
 // ------------------------------------------------------------------ modes
 int AnalysisCommands::State::runModes() {
-  VehicleParameters vehicle = loadVehicle(resolveVehiclePath(mo.model.vehicle));
-  vehicle.damping.model = DampingModel::Viscous;   // a Coulomb wedge has no linearization
-  Scenario scenario = loadScenario(resolveScenarioPath(mo.model.scenario), vehicle);
-  applyScenarioOverrides(scenario, mo.speed_mph, std::nullopt, mo.model.freight_location, vehicle);
+  ModelOptions viscous = mo.model;
+  viscous.damping = "viscous";   // a Coulomb wedge has no linearization
+  const Loaded model = loadModel(viscous);
+  const VehicleParameters& vehicle = model.vehicle;
+  const Scenario& scenario = model.scenario;
   const Scenario level = analysis::levelTrackScenario(scenario);
   auto engine = makeEngine(mo.model.engine, vehicle, level);
   analysis::ModesOptions opt;

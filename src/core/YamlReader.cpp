@@ -11,6 +11,8 @@
 #include <set>
 #include <vector>
 
+#include "core/NumberText.h"
+
 namespace railcar::yaml {
 
 namespace {
@@ -102,11 +104,7 @@ std::string describe(const YAML::Node& node) {
   return "an empty value";
 }
 
-std::string formatNumber(double value) {
-  std::array<char, 64> buffer{};
-  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-  return std::string(buffer.data(), result.ptr);
-}
+std::string formatNumber(double value) { return roundTripText(value); }
 
 std::string joinNames(const std::vector<std::string>& names) {
   std::string text;

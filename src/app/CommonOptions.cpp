@@ -1,0 +1,78 @@
+#include "app/CommonOptions.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+
+#include <CLI/CLI.hpp>
+
+#include "model/VehicleLoader.h"
+#include "scenario/ScenarioLoader.h"
+
+namespace railcar::app {
+
+void addModelOptions(CLI::App* cmd, ModelOptions& o, ModelOptionSet which) {
+  cmd->add_option("--vehicle", o.vehicle, "vehicle file (default: models/boxcar70.yaml)");
+  cmd->add_option("--scenario", o.scenario,
+                  "scenario name in models/scenarios (rocking, bounce) or a scenario file")
+      ->capture_default_str();
+  if (which.speed) cmd->add_option("--speed-mph", o.speed_mph, "car speed, mph (default: the scenario's)");
+  if (which.duration)
+    cmd->add_option("--duration-s", o.duration_s, "simulated time, s (default: the scenario's)");
+  cmd->add_option("--freight-location", o.freight_location,
+                  "freight element on the car body: cg | roof | front_floor (default: the scenario's)");
+  cmd->add_option("--engine", o.engine, "dynamics engine: closedform")
+      ->check(CLI::IsMember({"closedform"}))
+      ->capture_default_str();
+  if (which.damping)
+    cmd->add_option("--damping", o.damping,
+                    "truck damping: viscous (C-1 equivalent viscous) | coulomb (SGNFUN); "
+                    "default: the vehicle file's damping.model")
+        ->check(CLI::IsMember({"viscous", "coulomb"}));
+}
+
+Loaded loadModel(const ModelOptions& o) {
+  Loaded l;
+  l.vehicle = loadVehicle(resolveVehiclePath(o.vehicle));
+  if (o.damping == "viscous") l.vehicle.damping.model = DampingModel::Viscous;
+  if (o.damping == "coulomb") l.vehicle.damping.model = DampingModel::Coulomb;
+  l.scenario = loadScenario(resolveScenarioPath(o.scenario), l.vehicle);
+  applyScenarioOverrides(l.scenario, o.speed_mph, o.duration_s, o.freight_location, l.vehicle);
+  return l;
+}
+
+const char* dampingName(DampingModel m) { return m == DampingModel::Coulomb ? "coulomb" : "viscous"; }
+
+void addIntegratorOptions(CLI::App* cmd, IntegratorChoice& c) {
+  cmd->add_option("--integrator", c.method,
+                  "rk4 (fixed step, the paper's RUNG) | dopri5 (adaptive Dormand-Prince 5(4))")
+      ->check(CLI::IsMember({"rk4", "dopri5"}))
+      ->capture_default_str();
+  cmd->add_option("--step-s", c.step_s, "RK4 step, s")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--rtol", c.rtol, "dopri5 relative tolerance (absolute = rtol/100 in in, rad)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+}
+
+IntegratorOptions integratorOptions(const IntegratorChoice& c) {
+  IntegratorOptions o;
+  o.kind = c.method == "rk4" ? IntegratorKind::RK4 : IntegratorKind::DormandPrince45;
+  o.rk4_step_s = c.step_s;
+  o.relative_tolerance = c.rtol;
+  o.absolute_tolerance = c.rtol * 1e-2;
+  return o;
+}
+
+ProgressBar::ProgressBar(bool quiet) : enabled_(!quiet && isatty(STDERR_FILENO)) {}
+
+void ProgressBar::draw(double fraction, const std::string& suffix) const {
+  if (!enabled_) return;
+  const int width = 30;
+  const int filled = static_cast<int>(fraction * width + 0.5);
+  std::fprintf(stderr, "\r[%s%s] %3.0f%%  %s", std::string(filled, '#').c_str(),
+               std::string(width - filled, '-').c_str(), 100.0 * fraction, suffix.c_str());
+  if (fraction >= 1.0) std::fprintf(stderr, "\n");
+  std::fflush(stderr);
+}
+
+}  // namespace railcar::app

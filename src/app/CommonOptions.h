@@ -1,0 +1,69 @@
+#pragma once
+// Options and helpers shared by the railcar commands: choosing the vehicle,
+// scenario, engine and damping, loading them, the integrator options and the
+// terminal progress bar. One definition, so every command spells them alike.
+#include <optional>
+#include <string>
+
+#include "model/VehicleParameters.h"
+#include "scenario/Scenario.h"
+#include "sim/Simulation.h"
+
+namespace CLI {
+class App;
+}
+
+namespace railcar::app {
+
+struct ModelOptions {
+  std::string vehicle;                 // empty: models/boxcar70.yaml
+  std::string scenario = "rocking";
+  std::optional<double> speed_mph;
+  std::optional<double> duration_s;
+  std::string freight_location;        // empty: the scenario's
+  std::string engine = "closedform";
+  std::string damping;                 // empty: the vehicle file's
+};
+
+/// Which of the optional model options a command takes (--vehicle, --scenario,
+/// --freight-location and --engine are always there).
+struct ModelOptionSet {
+  bool speed = false;
+  bool duration = false;
+  bool damping = true;
+};
+
+void addModelOptions(CLI::App* cmd, ModelOptions& o, ModelOptionSet which);
+
+struct Loaded {
+  VehicleParameters vehicle;
+  Scenario scenario;
+};
+
+/// Loads the vehicle and scenario files and applies the damping, speed, duration
+/// and freight-location options (errors name the file and key, or the option).
+Loaded loadModel(const ModelOptions& o);
+
+const char* dampingName(DampingModel m);
+
+struct IntegratorChoice {
+  std::string method = "dopri5";
+  double step_s = 1.0e-4;
+  double rtol = 1.0e-7;
+};
+
+void addIntegratorOptions(CLI::App* cmd, IntegratorChoice& c);
+IntegratorOptions integratorOptions(const IntegratorChoice& c);
+
+/// Draws "[#####-----]  45%  SUFFIX" on stderr, when stderr is a terminal and not `quiet`.
+class ProgressBar {
+ public:
+  explicit ProgressBar(bool quiet);
+  bool enabled() const { return enabled_; }
+  void draw(double fraction, const std::string& suffix) const;
+
+ private:
+  bool enabled_;
+};
+
+}  // namespace railcar::app
