@@ -17,6 +17,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(Simbody REQUIRED)   # the Simbody engine (src/simbody/, docs/simbody.md)
 # FFTW 3 (Debian libfftw3-dev): spectra and PSD (src/analysis/Spectrum.cpp)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
@@ -27,7 +28,14 @@ list(FILTER RAILCAR_LIB_SOURCES EXCLUDE REGEX ".*/src/app/main\\.cpp$")
 add_library(railcar_core STATIC ${RAILCAR_LIB_SOURCES})
 target_include_directories(railcar_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(railcar_core PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads
-  PkgConfig::FFTW3)
+  PkgConfig::FFTW3 ${Simbody_LIBRARIES})
+# Simbody 3.7's Xml.h uses std::iterator, deprecated in C++17.
+target_compile_options(railcar_core PUBLIC -Wno-deprecated-declarations)
+# Debian's Simbody 3.7 is built without NDEBUG; the inline code of its headers must match
+# (with NDEBUG the State's cache bookkeeping crashes): every file that includes Simbody's
+# headers (src/simbody/, tests/simbody/ only) is compiled with -UNDEBUG (docs/simbody.md).
+file(GLOB_RECURSE RAILCAR_SIMBODY_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/simbody/*.cpp)
+set_source_files_properties(${RAILCAR_SIMBODY_SOURCES} PROPERTIES COMPILE_OPTIONS "-UNDEBUG")
 target_compile_options(railcar_core PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(railcar_core PUBLIC
   RAILCAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -42,4 +50,6 @@ target_compile_options(railcar PRIVATE -Wall -Wextra)
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
+  file(GLOB RAILCAR_SIMBODY_TESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/simbody/*.cpp)
+  set_source_files_properties(${RAILCAR_SIMBODY_TESTS} DIRECTORY tests PROPERTIES COMPILE_OPTIONS "-UNDEBUG")
 endif()

@@ -1,9 +1,4 @@
 #include "app/Cli.h"
-#include "app/Plotting.h"
-#include "app/ValidateCommand.h"
-#include "app/AnalysisCommands.h"
-
-#include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
@@ -15,104 +10,28 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "closedform/ClosedFormModel.h"
+#include "app/AnalysisCommands.h"
+#include "app/CommonOptions.h"
+#include "app/Plotting.h"
+#include "app/ValidateCommand.h"
 #include "core/Error.h"
-#include "model/VehicleLoader.h"
-#include "output/Channels.h"
 #include "output/CsvWriter.h"
 #include "output/Summary.h"
-#include "scenario/ScenarioLoader.h"
 #include "sim/Simulation.h"
 
 namespace railcar::app {
 
 namespace {
 
-/// Options shared by the commands that build a vehicle and a scenario.
-struct ModelOptions {
-  std::string vehicle;                 // empty: models/boxcar70.yaml
-  std::string scenario = "rocking";
-  std::optional<double> speed_mph;
-  std::optional<double> duration_s;
-  std::string freight_location;        // empty: the scenario's
-  std::string engine = "closedform";
-  std::string damping;                 // empty: the vehicle file's
-};
-
-void addModelOptions(CLI::App* cmd, ModelOptions& o, bool with_run_options) {
-  cmd->add_option("--vehicle", o.vehicle, "vehicle file (default: models/boxcar70.yaml)");
-  cmd->add_option("--scenario", o.scenario,
-                  "scenario name in models/scenarios (rocking, bounce) or a scenario file")
-      ->capture_default_str();
-  if (with_run_options) {
-    cmd->add_option("--speed-mph", o.speed_mph, "car speed, mph (default: the scenario's)");
-    cmd->add_option("--duration-s", o.duration_s, "simulated time, s (default: the scenario's)");
-  }
-  cmd->add_option("--freight-location", o.freight_location,
-                  "freight element on the car body: cg | roof | front_floor (default: the scenario's)");
-  cmd->add_option("--engine", o.engine, "dynamics engine: closedform")
-      ->check(CLI::IsMember({"closedform"}))
-      ->capture_default_str();
-  cmd->add_option("--damping", o.damping,
-                  "truck damping: viscous (C-1 equivalent viscous) | coulomb (SGNFUN); "
-                  "default: the vehicle file's damping.model")
-      ->check(CLI::IsMember({"viscous", "coulomb"}));
-}
-
-struct Loaded {
-  VehicleParameters vehicle;
-  Scenario scenario;
-};
-
-Loaded load(const ModelOptions& o) {
-  Loaded l;
-  l.vehicle = loadVehicle(resolveVehiclePath(o.vehicle));
-  if (o.damping == "viscous") l.vehicle.damping.model = DampingModel::Viscous;
-  if (o.damping == "coulomb") l.vehicle.damping.model = DampingModel::Coulomb;
-  l.scenario = loadScenario(resolveScenarioPath(o.scenario), l.vehicle);
-  applyScenarioOverrides(l.scenario, o.speed_mph, o.duration_s, o.freight_location, l.vehicle);
-  return l;
-}
-
-const char* dampingName(DampingModel m) { return m == DampingModel::Coulomb ? "coulomb" : "viscous"; }
-
-/// Progress bar on stderr when it is a terminal.
+/// The run's progress on the terminal: "[####---]  45%  t = 5.400 s".
 ProgressCallback terminalProgress(bool quiet) {
-  if (quiet || !isatty(STDERR_FILENO)) return {};
-  return [](double fraction, double t) {
-    const int width = 30;
-    const int filled = static_cast<int>(fraction * width + 0.5);
-    std::fprintf(stderr, "\r[%s%s] %3.0f%%  t = %7.3f s", std::string(filled, '#').c_str(),
-                 std::string(width - filled, '-').c_str(), 100.0 * fraction, t);
-    if (fraction >= 1.0) std::fprintf(stderr, "\n");
-    std::fflush(stderr);
+  const ProgressBar bar(quiet);
+  if (!bar.enabled()) return {};
+  return [bar](double fraction, double t) {
+    char suffix[32];
+    std::snprintf(suffix, sizeof suffix, "t = %7.3f s", t);
+    bar.draw(fraction, suffix);
   };
-}
-
-struct IntegratorChoice {
-  std::string method = "dopri5";
-  double step_s = 1.0e-4;
-  double rtol = 1.0e-7;
-};
-
-void addIntegratorOptions(CLI::App* cmd, IntegratorChoice& c) {
-  cmd->add_option("--integrator", c.method,
-                  "rk4 (fixed step, the paper's RUNG) | dopri5 (adaptive Dormand-Prince 5(4))")
-      ->check(CLI::IsMember({"rk4", "dopri5"}))
-      ->capture_default_str();
-  cmd->add_option("--step-s", c.step_s, "RK4 step, s")->check(CLI::PositiveNumber)->capture_default_str();
-  cmd->add_option("--rtol", c.rtol, "dopri5 relative tolerance (absolute = rtol/100 in in, rad)")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-}
-
-IntegratorOptions integratorOptions(const IntegratorChoice& c) {
-  IntegratorOptions o;
-  o.kind = c.method == "rk4" ? IntegratorKind::RK4 : IntegratorKind::DormandPrince45;
-  o.rk4_step_s = c.step_s;
-  o.relative_tolerance = c.rtol;
-  o.absolute_tolerance = c.rtol * 1e-2;
-  return o;
 }
 
 // ------------------------------------------------------------------ run
@@ -125,7 +44,7 @@ struct RunOptions {
 };
 
 int runCommand(const RunOptions& o) {
-  Loaded l = load(o.model);
+  Loaded l = loadModel(o.model);
   auto engine = makeEngine(o.model.engine, l.vehicle, l.scenario);
   const IntegratorOptions io = integratorOptions(o.integrator);
   const RunResult r = simulate(*engine, l.scenario, io, terminalProgress(o.quiet));
@@ -172,7 +91,7 @@ struct StaticOptions {
 };
 
 int staticCommand(const StaticOptions& o) {
-  Loaded l = load(o.model);
+  Loaded l = loadModel(o.model);
   auto engine = makeEngine(o.model.engine, l.vehicle, l.scenario);
   // the paper's static state: level track (App. A origin convention: free-length positions)
   const Eigen::VectorXd q = engine->staticEquilibrium(RailInputs{});
@@ -197,16 +116,10 @@ int staticCommand(const StaticOptions& o) {
   j["freight_z_in"] = value("freight_vertical_in");
   j["carbody_roll_deg"] = value("carbody_roll_deg");
   j["carbody_pitch_deg"] = value("carbody_pitch_deg");
-  // static side-bearing clearances: the deflection of the open side-bearing springs
-  if (auto* cf = dynamic_cast<closedform::ClosedFormModel*>(engine.get())) {
-    closedform::Evaluation ev;
-    const RailInputs level{};
-    cf->evaluate(0.0, q, Eigen::VectorXd::Zero(q.size()), ev, &level);
-    for (const char* n : {"sb_front_left", "sb_front_right", "sb_rear_left", "sb_rear_right"}) {
-      const std::string key = std::string("sidebearing_") + (n + 3) + "_clearance_in";
-      j[key] = ev.g[cf->elementIndex(n)];
-    }
-    j["sidebearing_free_length_gap_in"] = cf->freeLengthGap_in();
+  // static side-bearing clearances (DELGAP's gaps)
+  for (const char* n : {"front_left", "front_right", "rear_left", "rear_right"}) {
+    const std::string key = std::string("sidebearing_") + n + "_clearance_in";
+    j[key] = value(key);
   }
   j["centerplate_front_lb"] = value("centerplate_front_lb");
   j["centerplate_rear_lb"] = value("centerplate_rear_lb");
@@ -237,7 +150,7 @@ struct BenchOptions {
 };
 
 int benchCommand(const BenchOptions& o) {
-  Loaded l = load(o.model);
+  Loaded l = loadModel(o.model);
   const IntegratorOptions io = integratorOptions(o.integrator);
   double best = 1e300;
   long evals = 0;
@@ -273,7 +186,7 @@ int runCli(int argc, char** argv) {
 
   RunOptions run;
   auto* run_cmd = app.add_subcommand("run", "simulate a scenario; write DIR/timeseries.csv and DIR/summary.json");
-  addModelOptions(run_cmd, run.model, true);
+  addModelOptions(run_cmd, run.model, ModelOptionSet{/*speed=*/true, /*duration=*/true});
   addIntegratorOptions(run_cmd, run.integrator);
   run_cmd->add_option("--out", run.out, "output directory (default: out/SCENARIO)");
   run_cmd->add_flag("--quiet", run.quiet, "no progress bar");
@@ -281,7 +194,7 @@ int runCli(int argc, char** argv) {
 
   StaticOptions st;
   auto* static_cmd = app.add_subcommand("static", "print the static equilibrium (level track)");
-  addModelOptions(static_cmd, st.model, false);
+  addModelOptions(static_cmd, st.model, ModelOptionSet{});
   static_cmd->add_flag("--json", st.json, "print JSON");
 
   ValidateOptions validate;
@@ -289,7 +202,7 @@ int runCli(int argc, char** argv) {
 
   BenchOptions bench;
   auto* bench_cmd = app.add_subcommand("bench", "wall time per simulated second of a scenario");
-  addModelOptions(bench_cmd, bench.model, true);
+  addModelOptions(bench_cmd, bench.model, ModelOptionSet{/*speed=*/true, /*duration=*/true});
   addIntegratorOptions(bench_cmd, bench.integrator);
   bench_cmd->add_option("--repeat", bench.repeat, "runs; the best is reported")
       ->check(CLI::PositiveNumber)

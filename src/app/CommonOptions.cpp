@@ -21,8 +21,9 @@ void addModelOptions(CLI::App* cmd, ModelOptions& o, ModelOptionSet which) {
     cmd->add_option("--duration-s", o.duration_s, "simulated time, s (default: the scenario's)");
   cmd->add_option("--freight-location", o.freight_location,
                   "freight element on the car body: cg | roof | front_floor (default: the scenario's)");
-  cmd->add_option("--engine", o.engine, "dynamics engine: closedform")
-      ->check(CLI::IsMember({"closedform"}))
+  cmd->add_option("--engine", o.engine,
+                  "dynamics engine: closedform (the paper's equations) | simbody (docs/simbody.md)")
+      ->check(CLI::IsMember(engineNames()))
       ->capture_default_str();
   if (which.damping)
     cmd->add_option("--damping", o.damping,

@@ -11,6 +11,7 @@
 #include "model/VehicleLoader.h"
 #include "output/CsvWriter.h"
 #include "scenario/ScenarioLoader.h"
+#include "sim/Simulation.h"
 #include "validation/Validation.h"
 
 namespace railcar::app {
@@ -19,7 +20,9 @@ CLI::App* addValidateCommand(CLI::App& app, ValidateOptions& o) {
   auto* cmd = app.add_subcommand(
       "validate", "run the paper's published cases (models/validation/*.yaml) and judge each quantity against its band");
   cmd->add_option("--vehicle", o.vehicle, "vehicle file (default: models/boxcar70.yaml)");
-  cmd->add_option("--engine", o.engine, "dynamics engine")->capture_default_str();
+  cmd->add_option("--engine", o.engine, "dynamics engine: closedform | simbody")
+      ->check(CLI::IsMember(engineNames()))
+      ->capture_default_str();
   cmd->add_option("--cases", o.cases, "folder of validation case files (default: models/validation)");
   cmd->add_option("--report", o.report,
                   "write DIR/validation.md and DIR/validation.json (railcar validate --report docs/ writes docs/validation.md)");

@@ -6,6 +6,8 @@
 
 #include "core/Error.h"
 #include "core/Units.h"
+#include "model/WedgeDamping.h"
+#include "output/ChannelAssembly.h"
 #include "output/Channels.h"
 
 namespace railcar::closedform {
@@ -94,14 +96,9 @@ ClosedFormModel::ClosedFormModel(const VehicleParameters& v, const Scenario& sce
 
 void ClosedFormModel::buildElements(const VehicleParameters& v, DampingModel damping,
                                     double speed_mph) {
-  // Equivalent viscous coefficient of one wedge (C-1): C = 4 F / (pi omega A), omega = 2 pi f,
-  // with f the rail-joint passing frequency V/RL unless the vehicle file fixes it.
+  // Equivalent viscous coefficient of one wedge (C-1), shared by the engines.
   const auto& d = v.damping;
-  const double f_hz = d.equivalent_frequency_hz > 0.0
-                          ? d.equivalent_frequency_hz
-                          : speed_mph * units::kInPerSecPerMph / v.track.rail_length_in;
-  const double c_eq = 4.0 * d.wedge_friction_force_lb /
-                      (units::kPi * 2.0 * units::kPi * f_hz * d.equivalent_amplitude_in);
+  const double c_eq = wedgeEquivalentViscous_lb_s_per_in(v, speed_mph);
   const bool coulomb = damping == DampingModel::Coulomb;
   vertical_c_ = coulomb ? 0.0 : c_eq;
   const double c_vert = coulomb ? 0.0 : c_eq;
@@ -297,72 +294,29 @@ Eigen::VectorXd ClosedFormModel::staticEquilibrium(const RailInputs& inputs) {
 void ClosedFormModel::channels(double t, const Eigen::VectorXd& y, std::vector<double>& out) {
   Evaluation ev;
   evaluate(t, y.head(kN), y.segment(kN, kN), ev);
-  const double g = units::kGravity_in_per_s2;
-  out.clear();
-  out.reserve(channel_names_.size());
-  // coordinates: angles in degrees
-  for (int i = 0; i < kN; ++i) {
-    const bool angle = channels::coordinateNames()[i].find("_deg") != std::string::npos;
-    out.push_back(angle ? ev.q[i] * units::kDegPerRad : ev.q[i]);
-  }
-  auto F = [&](const char* name) { return ev.spring_force_lb[elementIndex(name)]; };
-  auto gap = [&](const char* name) { return ev.g[elementIndex(name)]; };
-  auto closed = [&](const char* name) { return ev.engaged[elementIndex(name)] ? 1.0 : 0.0; };
-  auto clip = [](double x) { return x > 0.0 ? x : 0.0; };
-  // CPLATE: net reaction, compression positive, 0 while separated
-  out.push_back(clip(-(F("cp_front_left") + F("cp_front_right"))));
-  out.push_back(clip(-(F("cp_rear_left") + F("cp_rear_right"))));
-  // DELGAP side-bearing reactions
-  for (const char* n : {"sb_front_left", "sb_front_right", "sb_rear_left", "sb_rear_right"})
-    out.push_back(-F(n));
-  // CAL: lateral force of the truck on the bolster, springs + gibs (the paper excludes the dampers)
-  out.push_back(-(F("lat_front_fwd") + F("lat_front_aft") - F("gib_front_left") + F("gib_front_right")));
-  out.push_back(-(F("lat_rear_fwd") + F("lat_rear_aft") - F("gib_rear_left") + F("gib_rear_right")));
-  // wheel loads, compression positive, 0 while lifted
-  const char* wheels[8] = {"track_front_lead_left",  "track_front_lead_right",
-                           "track_front_trail_left", "track_front_trail_right",
-                           "track_rear_lead_left",   "track_rear_lead_right",
-                           "track_rear_trail_left",  "track_rear_trail_right"};
-  for (const char* n : wheels) out.push_back(clip(-F(n)));
-  // CAL two-wheel totals: the spring forces summed, then clipped (listing CAL 000679-000688)
-  out.push_back(clip(-(F(wheels[0]) + F(wheels[2]))));
-  out.push_back(clip(-(F(wheels[1]) + F(wheels[3]))));
-  out.push_back(clip(-(F(wheels[4]) + F(wheels[6]))));
-  out.push_back(clip(-(F(wheels[5]) + F(wheels[7]))));
-  // spring-group compressions from the free length: TL - g_bottoming (RF, RR, LF, LR)
-  const double TL = sym_.TL;
-  out.push_back(TL - gap("bottom_front_right"));
-  out.push_back(TL - gap("bottom_rear_right"));
-  out.push_back(TL - gap("bottom_front_left"));
-  out.push_back(TL - gap("bottom_rear_left"));
-  // switches delta1..delta12
-  for (const char* n : {"sb_front_left", "sb_front_right", "sb_rear_left", "sb_rear_right",
-                        "gib_front_left", "gib_front_right", "gib_rear_left", "gib_rear_right",
-                        "bottom_front_left", "bottom_front_right", "bottom_rear_left",
-                        "bottom_rear_right"})
-    out.push_back(closed(n));
-  // T5000 points: a = J qdd + (dJ/dt) qd
+  channels::ChannelInputs in;
+  for (int i = 0; i < kN; ++i) in.q[i] = ev.q[i];
+  in.element = [&](const std::string& name) {
+    const int k = elementIndex(name);
+    return channels::ElementState{ev.g[k], ev.spring_force_lb[k], ev.engaged[k]};
+  };
+  in.travel_to_solid_in = sym_.TL;
+  // T5000 points: a = J qdd + (dJ/dt) qd, in the generated order (front/rear vertical,
+  // front/rear roof lateral, front/rear floor lateral)
   std::array<double, generated::kNumPoints> pos{}, conv{};
   Eigen::Matrix<double, generated::kNumPoints, kN, Eigen::RowMajor> JP;
   generated::carbodyPoints(ev.q.data(), ev.qd.data(), sym_, pos.data(), JP.data(), conv.data());
   const Eigen::Matrix<double, generated::kNumPoints, 1> acc =
       JP * ev.qdd + Eigen::Map<Eigen::Matrix<double, generated::kNumPoints, 1>>(conv.data());
-  // generated order: front_vertical, rear_vertical, front_roof, rear_roof, front_floor, rear_floor
-  for (int k = 0; k < generated::kNumPoints; ++k) out.push_back(acc[k] / g);
-  out.push_back(ev.qdd[X1] / g);
-  out.push_back(ev.qdd[Z1] / g);
-  // freight absolute accelerations
-  out.push_back(ev.qdd[X6] / g);
-  out.push_back(ev.qdd[Y6] / g);
-  out.push_back(ev.qdd[Z6] / g);
-  // energies
-  out.push_back(ev.kinetic_energy_in_lb);
-  out.push_back(ev.potential_energy_in_lb);
-  out.push_back(y.size() > 2 * kN ? y[2 * kN] : 0.0);
-  out.push_back(y.size() > 2 * kN + 1 ? y[2 * kN + 1] : 0.0);
-  if (out.size() != channel_names_.size())
-    throw Error("closedform: produced " + std::to_string(out.size()) + " channels, expected " +
-                std::to_string(channel_names_.size()));
+  for (int k = 0; k < generated::kNumPoints; ++k) in.t5000_accel_in_per_s2[k] = acc[k];
+  in.cg_lateral_accel_in_per_s2 = ev.qdd[X1];
+  in.cg_vertical_accel_in_per_s2 = ev.qdd[Z1];
+  in.freight_accel_in_per_s2 = {ev.qdd[X6], ev.qdd[Y6], ev.qdd[Z6]};
+  in.kinetic_energy_in_lb = ev.kinetic_energy_in_lb;
+  in.potential_energy_in_lb = ev.potential_energy_in_lb;
+  in.dissipated_energy_in_lb = y.size() > 2 * kN ? y[2 * kN] : 0.0;
+  in.input_work_in_lb = y.size() > 2 * kN + 1 ? y[2 * kN + 1] : 0.0;
+  channels::assembleChannels(in, out);
 }
 
 }  // namespace railcar::closedform

@@ -32,6 +32,9 @@ inline const std::vector<std::string>& derivedNames() {
       // DELGAP: side-bearing reactions, compression positive
       "sidebearing_front_left_lb", "sidebearing_front_right_lb",
       "sidebearing_rear_left_lb", "sidebearing_rear_right_lb",
+      // side-bearing clearances (in; negative while the bearing is compressed)
+      "sidebearing_front_left_clearance_in", "sidebearing_front_right_clearance_in",
+      "sidebearing_rear_left_clearance_in", "sidebearing_rear_right_clearance_in",
       // CAL: lateral force of the truck on the bolster (springs + gibs), positive toward +x (left)
       "bolster_front_lateral_lb", "bolster_rear_lateral_lb",
       // wheel loads (track spring forces), compression positive, 0 while lifted

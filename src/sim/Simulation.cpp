@@ -5,9 +5,15 @@
 
 #include "closedform/ClosedFormModel.h"
 #include "core/Error.h"
+#include "simbody/SimbodyEngine.h"
 #include "solver/Integrators.h"
 
 namespace railcar {
+
+const std::vector<std::string>& engineNames() {
+  static const std::vector<std::string> names = {"closedform", "simbody"};
+  return names;
+}
 
 std::unique_ptr<Engine> makeEngine(const std::string& engine_name, const VehicleParameters& vehicle,
                                    const Scenario& scenario) {
@@ -15,7 +21,10 @@ std::unique_ptr<Engine> makeEngine(const std::string& engine_name, const Vehicle
     closedform::ClosedFormOptions options{vehicle.damping.model};
     return std::make_unique<closedform::ClosedFormModel>(vehicle, scenario, options);
   }
-  throw Error("--engine: unknown engine '" + engine_name + "' (expected: closedform)");
+  if (engine_name == "simbody") {
+    return simbody::makeSimbodyEngine(vehicle, scenario, vehicle.damping.model);
+  }
+  throw Error("--engine: unknown engine '" + engine_name + "' (expected: closedform, simbody)");
 }
 
 RunResult simulate(Engine& engine, const Scenario& scenario, const IntegratorOptions& options,

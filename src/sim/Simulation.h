@@ -3,6 +3,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "model/VehicleParameters.h"
 #include "output/TimeSeries.h"
@@ -29,6 +30,10 @@ struct RunResult {
   long evaluations = 0;                // derivative() calls during the run
   double wall_time_s = 0.0;
 };
+
+/// Names makeEngine() accepts: "closedform" (the paper's equations, src/closedform/) and
+/// "simbody" (the Simbody multibody model, src/simbody/).
+const std::vector<std::string>& engineNames();
 
 /// Builds the engine named `engine_name` ("closedform") for a vehicle and scenario.
 /// Throws railcar::Error for an unknown engine.

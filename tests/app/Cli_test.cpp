@@ -94,7 +94,7 @@ TEST(Cli, BadInputGivesClearErrorAndNonZeroExit) {
   }
   // impossible option values are refused by the parser, with a non-zero exit
   EXPECT_NE(run("run --damping sticky").exit_code, 0);
-  EXPECT_NE(run("run --engine simbody").exit_code, 0);
+  EXPECT_NE(run("run --engine bogus").exit_code, 0);
   EXPECT_NE(run("frobnicate").exit_code, 0);
 }
 

@@ -93,10 +93,10 @@ TEST(SimulationAccuracy, RK4ConvergesAtFourthOrderOnTheModel) {
 TEST(Simulation, UnknownEngineIsAnError) {
   const RunSetup s = setup("rocking");
   try {
-    makeEngine("simbody", s.vehicle, s.scenario);
+    makeEngine("bogus", s.vehicle, s.scenario);
     FAIL();
   } catch (const Error& e) {
-    EXPECT_STREQ(e.what(), "--engine: unknown engine 'simbody' (expected: closedform)");
+    EXPECT_STREQ(e.what(), "--engine: unknown engine 'bogus' (expected: closedform, simbody)");
   }
 }
 

@@ -1,0 +1,40 @@
+#pragma once
+// The standard channels (output/Channels.h) from an engine's physical
+// quantities. Both engines fill a ChannelInputs and call assembleChannels(),
+// so every channel means the same thing whichever engine computed it.
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace railcar::channels {
+
+/// State of one named element of docs/model.md (cp_front_left, sb_rear_right, ...):
+/// its deflection g (in; for a clearance element, the clearance), the spring force
+/// k*g along g (0 while a clearance is open; compression negative), and whether a
+/// clearance is closed.
+struct ElementState {
+  double g_in = 0.0;
+  double spring_force_lb = 0.0;
+  bool engaged = false;
+};
+
+struct ChannelInputs {
+  std::array<double, 27> q{};   // paper coordinates q1..q27 (in, rad)
+  std::function<ElementState(const std::string& element)> element;
+  double travel_to_solid_in = 0.0;              // TL: spring-group compression = TL - g_bottoming
+  /// T5000 points: front/rear vertical, front/rear roof lateral, front/rear floor lateral (in/s^2)
+  std::array<double, 6> t5000_accel_in_per_s2{};
+  double cg_lateral_accel_in_per_s2 = 0.0;
+  double cg_vertical_accel_in_per_s2 = 0.0;
+  std::array<double, 3> freight_accel_in_per_s2{};   // lateral, longitudinal, vertical
+  double kinetic_energy_in_lb = 0.0;
+  double potential_energy_in_lb = 0.0;
+  double dissipated_energy_in_lb = 0.0;
+  double input_work_in_lb = 0.0;
+};
+
+/// Fills `out` with the standard channels, in the order of standardNames().
+void assembleChannels(const ChannelInputs& in, std::vector<double>& out);
+
+}  // namespace railcar::channels

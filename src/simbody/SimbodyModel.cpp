@@ -1,0 +1,540 @@
+#include "simbody/SimbodyModel.h"
+
+#include <cmath>
+#include <Eigen/QR>
+
+#include "core/Error.h"
+#include "core/Units.h"
+#include "model/WedgeDamping.h"
+#include "output/ChannelAssembly.h"
+#include "output/Channels.h"
+#include "simbody/Frames.h"
+#include "simbody/forces/BolsterTruckAngularSpring.h"
+#include "simbody/forces/CenterPlate.h"
+#include "simbody/forces/Coupler.h"
+#include "simbody/forces/FreightCushion.h"
+#include "simbody/forces/FrictionWedge.h"
+#include "simbody/forces/GibClearance.h"
+#include "simbody/forces/LateralSuspensionSpring.h"
+#include "simbody/forces/SideBearing.h"
+#include "simbody/forces/SuspensionSpringGroup.h"
+#include "simbody/forces/TrackSpring.h"
+
+namespace railcar::simbody {
+
+using namespace SimTK;
+
+namespace {
+
+// Paper coordinate indices q1..q27 (docs/model.md).
+enum Q : int {
+  X1 = 0, Y1, Z1, PSI1, PHI1, ALPHA1, Z2, PSI2, PHI2, ALPHA2, Z3, PSI3, PHI3, ALPHA3,
+  X4, Z4, PSI4, PHI4, ALPHA4, X5, Z5, PSI5, PHI5, ALPHA5, X6, Y6, Z6
+};
+constexpr int bolsterBase(int i) { return Z2 + 4 * i; }   // z, psi, phi, alpha
+constexpr int truckBase(int i) { return X4 + 5 * i; }     // x, z, psi, phi, alpha
+
+const char* const kEnd[2] = {"front", "rear"};
+
+Vec3 anglesAt(const Eigen::Ref<const Eigen::VectorXd>& v, int psi_index) {
+  return anglesFromPaper(v[psi_index], v[psi_index + 1], v[psi_index + 2]);
+}
+void storeAngles(const Vec3& theta, Eigen::VectorXd& v, int psi_index) {
+  const Vec3 p = anglesToPaper(theta);
+  v[psi_index] = p[0];
+  v[psi_index + 1] = p[1];
+  v[psi_index + 2] = p[2];
+}
+Rotation rotationOf(const Vec3& theta) { return rotationFromXYZ(theta); }
+Vec3 angVelOf(const Vec3& theta, const Vec3& thetadot) {   // w in parent from XYZ rates
+  return Rotation::calcNInvForBodyXYZInParentFrame(theta) * thetadot;
+}
+Vec3 xyzDotOf(const Vec3& theta, const Vec3& w) {           // XYZ rates from w in parent
+  return Rotation::calcNForBodyXYZInParentFrame(theta) * w;
+}
+
+}  // namespace
+
+template <class E, class... Args>
+E* SimbodyModel::add(Args&&... args) {
+  auto* impl = new E(std::forward<Args>(args)...);
+  Force::Custom(forces_, impl);   // the force subsystem takes ownership
+  elements_.push_back(impl);
+  return impl;
+}
+
+SimbodyModel::SimbodyModel(const VehicleParameters& v, const Scenario& scenario,
+                           const SimbodyOptions& options)
+    : matter_(system_), forces_(system_),
+      inputs_(std::make_shared<InputSource>(TrackInput(scenario, v))),
+      channel_names_(channels::standardNames()) {
+  build(v, scenario, options.damping);
+}
+
+int SimbodyModel::numBodies() const {
+  int n = 0;
+  for (MobilizedBodyIndex i(1); i < matter_.getNumBodies(); ++i)
+    if (matter_.getMobilizedBody(i).getBody().getDefaultRigidBodyMassProperties().getMass() > 0) ++n;
+  return n;
+}
+
+void SimbodyModel::build(const VehicleParameters& v, const Scenario& scenario, DampingModel damping) {
+  gravity_in_per_s2_ = v.gravity_in_per_s2;
+  RAILCAR_CHECK(v.gravity_in_per_s2 > 0.0, "simbody", "gravity_in_per_s2 must be > 0");
+  Force::UniformGravity(forces_, matter_, Vec3(0, 0, -v.gravity_in_per_s2));
+
+  // ---- geometry: heights above the rail top at the free length (docs/simbody.md)
+  const double r1 = v.carbody.cg_above_centerplate_in, r2 = v.bolster.centerplate_above_cg_in;
+  const double r4 = v.truck.spring_seat_above_cg_in, R = v.truck.cg_above_rail_in;
+  const double d1 = v.centerplateFromCg_in();
+  carbody_cg_z_in_ = v.carbody.cg_above_rail_in;               // 98.5
+  bolster_cg_z_in_ = carbody_cg_z_in_ - r1 - r2;                // 21.5
+  RAILCAR_CHECK(bolster_cg_z_in_ > R, "simbody",
+                "the bolster CG (car-body CG height - r1 - r2) must lie above the truck CG");
+  travel_to_solid_in_ = v.suspension.travel_to_solid_in;
+  // Free-length side-bearing gap: static clearance + static center-plate compression
+  // (docs/model.md [choice 2], the same reading as the closed-form engine).
+  gap_in_ = v.side_bearing.static_clearance_in +
+            (v.carbody.weight_lb + v.freight.weight_lb) / (4.0 * v.centerplate.stiffness_lb_per_in);
+
+  // ---- bodies: inertias about the Simbody axes X (lateral: pitch), Y (roll), Z (yaw)
+  const Body::Rigid carbody(MassProperties(v.carbodyMass(), Vec3(0),
+      Inertia(v.carbody.pitch_inertia_lb_in_s2, v.carbody.roll_inertia_lb_in_s2, v.carbody.yaw_inertia_lb_in_s2)));
+  const Body::Rigid bolster(MassProperties(v.bolsterMass(), Vec3(0),
+      Inertia(v.bolster.pitch_inertia_lb_in_s2, v.bolster.roll_inertia_lb_in_s2, v.bolster.yaw_inertia_lb_in_s2)));
+  const Body::Rigid truck(MassProperties(v.truckMass(), Vec3(0),
+      Inertia(v.truck.pitch_inertia_lb_in_s2, v.truck.roll_inertia_lb_in_s2, v.truck.yaw_inertia_lb_in_s2)));
+  const Body::Rigid freight(MassProperties(v.freightMass(), Vec3(0), Inertia(0)));
+  weights_lb_[0] = v.carbody.weight_lb;
+  weights_lb_[1] = weights_lb_[2] = v.bolster.weight_lb;
+  weights_lb_[3] = weights_lb_[4] = v.truck.weight_lb;
+  weights_lb_[5] = v.freight.weight_lb;
+
+  const Rotation x_to_z(-Pi / 2, YAxis);   // a Slider's x axis turned onto Z
+  MobilizedBody& ground = matter_.updGround();
+  const Rotation z_to_y(-Pi / 2, XAxis), x_to_y(Pi / 2, ZAxis), z_to_x(Pi / 2, YAxis);
+  car_x_ = MobilizedBody::Slider(ground, Transform(Vec3(0, 0, carbody_cg_z_in_)), Body::Massless(), Transform());
+  car_z_ = MobilizedBody::Slider(car_x_, Transform(x_to_z), Body::Massless(), Transform(x_to_z));
+  car_yaw_ = MobilizedBody::Pin(car_z_, Transform(), Body::Massless(), Transform());
+  car_roll_ = MobilizedBody::Pin(car_yaw_, Transform(z_to_y), Body::Massless(), Transform(z_to_y));
+  car_slide_ = MobilizedBody::Slider(car_roll_, Transform(x_to_y), Body::Massless(), Transform(x_to_y));
+  car_ = MobilizedBody::Pin(car_slide_, Transform(z_to_x), carbody, Transform(z_to_x));
+  plate_on_bolster_ = Vec3(0, 0, r2);
+  for (int i = 0; i < 2; ++i) {
+    const double y = i == 0 ? d1 : -d1;
+    plate_on_carbody_[i] = Vec3(0, y, -r1);
+    bolster_slide_[i] = MobilizedBody::Slider(car_roll_, Transform(x_to_z, plate_on_carbody_[i]),
+                                              Body::Massless(), Transform(x_to_z));
+    bolster_[i] = MobilizedBody::Gimbal(bolster_slide_[i], Transform(), bolster, Transform(plate_on_bolster_));
+    truck_x_[i] = MobilizedBody::Slider(ground, Transform(Vec3(0, y, R)), Body::Massless(), Transform());
+    truck_z_[i] = MobilizedBody::Slider(truck_x_[i], Transform(x_to_z), Body::Massless(), Transform(x_to_z));
+    truck_[i] = MobilizedBody::Gimbal(truck_z_[i], Transform(), truck, Transform());
+  }
+  const Vec3 freight_on_carbody = fromPaper(scenario.freight.lateral_in, scenario.freight.longitudinal_in,
+                                            scenario.freight.vertical_in);
+  freight_ = MobilizedBody::Translation(ground, Transform(Vec3(0, 0, carbody_cg_z_in_) + freight_on_carbody),
+                                        freight, Transform());
+
+  const double XL = v.output_points.end_from_cg_in, XM = v.output_points.roof_above_cg_in,
+               XN = v.output_points.floor_below_cg_in;
+  t5000_points_[0] = Vec3(0, XL, 0);
+  t5000_points_[1] = Vec3(0, -XL, 0);
+  t5000_points_[2] = Vec3(0, XL, XM);
+  t5000_points_[3] = Vec3(0, -XL, XM);
+  t5000_points_[4] = Vec3(0, XL, -XN);
+  t5000_points_[5] = Vec3(0, -XL, -XN);
+
+  // ---- damping of the friction wedges (C-1; the one shared coefficient formula)
+  const bool coulomb = damping == DampingModel::Coulomb;
+  const auto& dp = v.damping;
+  c_vertical_ = coulomb ? 0.0 : wedgeEquivalentViscous_lb_s_per_in(v, scenario.speed_mph);
+  const double f_vertical = coulomb ? dp.wedge_friction_force_lb : 0.0;
+  const auto law = coulomb ? FrictionWedge::Law::Coulomb : FrictionWedge::Law::Viscous;
+  const double veps = dp.coulomb_regularization_velocity_in_per_s;
+
+  // ---- force elements (names as the closed-form engine's, docs/model.md)
+  const char* const kSide[2] = {"left", "right"};
+  const double kSideSign[2] = {1.0, -1.0};    // paper x of the left (+) and right (-) side
+  const auto up = UnitVec3(0, 0, 1);
+  for (int i = 0; i < 2; ++i) {
+    const std::string end = kEnd[i];
+    add<CenterPlate>("cp_" + end, car_, plate_on_carbody_[i], bolster_[i], plate_on_bolster_,
+                     v.centerplate.radius_in, v.centerplate.stiffness_lb_per_in,
+                     "cp_" + end + "_left", "cp_" + end + "_right");
+    for (int s = 0; s < 2; ++s) {
+      const Vec3 lat = fromPaper(kSideSign[s] * v.side_bearing.lateral_offset_in, 0, 0);
+      add<SideBearing>("sb_" + end + "_" + kSide[s], car_, plate_on_carbody_[i] + lat, bolster_[i],
+                       plate_on_bolster_ + lat, gap_in_, v.side_bearing.stiffness_lb_per_in);
+    }
+    for (int s = 0; s < 2; ++s) {
+      const std::string tag = end + "_" + kSide[s];
+      const Vec3 lat = fromPaper(kSideSign[s] * v.bolster.spring_lateral_offset_in, 0, 0);
+      SuspensionSpringGroup::Geometry geo{lat, lat + Vec3(0, 0, r4),
+                                          v.bolster.spring_longitudinal_offset_in,
+                                          v.truck.spring_longitudinal_offset_in};
+      add<SuspensionSpringGroup>("springs_" + tag, bolster_[i], truck_[i], geo,
+                                 v.suspension.vertical_stiffness_lb_per_in, v.suspension.travel_to_solid_in,
+                                 v.suspension.bottoming_stiffness_lb_per_in,
+                                 std::array<std::string, 3>{"susp_" + tag + "_fwd", "susp_" + tag + "_aft",
+                                                            "bottom_" + tag});
+      for (int f = 0; f < 2; ++f) {
+        const char* fa = f == 0 ? "fwd" : "aft";
+        const double sy = f == 0 ? 1.0 : -1.0;
+        const Vec3 on_bolster = lat + Vec3(0, sy * v.bolster.spring_longitudinal_offset_in, 0);
+        const Vec3 on_truck = lat + Vec3(0, sy * v.truck.spring_longitudinal_offset_in, r4);
+        // vertical wedge with its spring (truck-fixed vertical axis)
+        add<FrictionWedge>("wedge_" + tag + "_" + fa, PointPair(truck_[i], on_truck, bolster_[i], on_bolster, truck_[i], up),
+                           law, c_vertical_, f_vertical, veps);
+        // lateral spring and lateral wedge (track's lateral axis)
+        const PointPair lateral(truck_[i], on_truck, bolster_[i], on_bolster, ground, paperLateral());
+        add<LateralSuspensionSpring>("lat_" + tag + "_" + fa, lateral, v.suspension.lateral_stiffness_lb_per_in);
+        add<FrictionWedge>("wedge_lat_" + tag + "_" + fa, lateral, law, dp.lateral_to_vertical_ratio * c_vertical_,
+                           dp.lateral_to_vertical_ratio * f_vertical, veps);
+      }
+      add<GibClearance>("gib_" + tag, bolster_[i], plate_on_bolster_, truck_[i], Vec3(0),
+                        s == 0 ? GibClearance::Side::Left : GibClearance::Side::Right,
+                        v.suspension.gib_clearance_in, v.suspension.gib_stiffness_lb_per_in);
+    }
+    add<BolsterTruckAngularSpring>("yaw_" + end, bolster_[i], truck_[i], BolsterTruckAngularSpring::Axis::Yaw,
+                                   v.suspension.yaw_stiffness_in_lb_per_rad);
+    add<BolsterTruckAngularSpring>("pitch_" + end, bolster_[i], truck_[i], BolsterTruckAngularSpring::Axis::Pitch,
+                                   v.suspension.pitch_stiffness_in_lb_per_rad);
+    // wheels: V1..V8 / R9..R16 in the order front lead L, R, front trail L, R, rear ...
+    for (int w = 0; w < 4; ++w) {
+      const bool lead = w < 2;
+      const int s = w % 2;
+      const int input = 4 * i + w;
+      const std::string tag = end + (lead ? "_lead_" : "_trail_") + kSide[s];
+      const Vec3 contact = fromPaper(kSideSign[s] * v.truck.track_spring_lateral_offset_in,
+                                     (lead ? 1.0 : -1.0) * v.axleHalfSpacing_in(), -R);
+      const Vec3 contact_free = Vec3(0, i == 0 ? d1 : -d1, R) + contact;
+      const auto rail = s == 0 ? TrackSpring::Rail::Left : TrackSpring::Rail::Right;
+      add<TrackSpring>("track_" + tag, truck_[i], contact, contact_free, TrackSpring::Direction::Vertical,
+                       rail, input, v.track.vertical_stiffness_lb_per_in, inputs_);
+      add<TrackSpring>("tracklat_" + tag, truck_[i], contact, contact_free, TrackSpring::Direction::Lateral,
+                       rail, input, v.track.lateral_stiffness_lb_per_in, inputs_);
+    }
+  }
+  add<FreightCushion>("freight", car_, freight_on_carbody, freight_, v.freight.cushion_stiffness_lb_per_in,
+                      v.freight.cushion_damping_lb_s_per_in);
+  add<Coupler>("coupler", car_, Vec3(0, 0, carbody_cg_z_in_), v.coupler.stiffness_lb_per_in,
+               v.coupler.damping_lb_s_per_in, inputs_);
+
+  // ---- the free-length configuration: every q = 0
+  system_.realizeTopology();
+  state_ = system_.getDefaultState();
+  state_.updQ() = 0;
+  state_.updU() = 0;
+  system_.realize(state_, Stage::Position);
+  for (const Element* e : elements_) const_cast<Element*>(e)->setFreeConfiguration(state_);
+  system_.realize(state_, Stage::Velocity);
+  for (int k = 0; k < int(elements_.size()); ++k) {
+    const ElementReport r = elements_[k]->report(state_);
+    for (int j = 0; j < int(r.deflections.size()); ++j)
+      if (!deflection_index_.emplace(r.deflections[j].name, std::make_pair(k, j)).second)
+        throw Error("simbody: duplicate element name " + r.deflections[j].name);
+  }
+}
+
+// ------------------------------------------------------------------ coordinates
+
+void SimbodyModel::setPaperState(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                 const Eigen::Ref<const Eigen::VectorXd>& qd) {
+  State& s = state_;
+  s.setTime(t);
+  // car body: yaw and roll pins carry the frame A (at (X, 0, Z) from the free CG), the car
+  // slides by sl along A's longitudinal axis e_y and pitches: CG = A + sl e_y
+  const Vec3 thC = anglesAt(q, PSI1), thdC = anglesAt(qd, PSI1);
+  const Rotation R_A(BodyRotationSequence, thC[2], ZAxis, thC[1], YAxis);
+  const Vec3 w_A = thdC[2] * Vec3(0, 0, 1) + thdC[1] * Vec3(-std::sin(thC[2]), std::cos(thC[2]), 0);
+  const Vec3 e_y = R_A * Vec3(0, 1, 0);
+  const Vec3 cg = fromPaper(q[X1], q[Y1], q[Z1]), v_cg = fromPaper(qd[X1], qd[Y1], qd[Z1]);
+  const double sl = cg[1] / e_y[1];
+  const Vec3 we = w_A % e_y;
+  const double sl_dot = (v_cg[1] - sl * we[1]) / e_y[1];
+  const Vec3 p_A(cg[0] - sl * e_y[0], 0.0, cg[2] - sl * e_y[2]);       // from the free CG
+  const Vec3 v_A(v_cg[0] - sl * we[0] - sl_dot * e_y[0], 0.0, v_cg[2] - sl * we[2] - sl_dot * e_y[2]);
+  car_x_.setOneQ(s, 0, p_A[0]);
+  car_x_.setOneU(s, 0, v_A[0]);
+  car_z_.setOneQ(s, 0, p_A[2]);
+  car_z_.setOneU(s, 0, v_A[2]);
+  car_yaw_.setOneQ(s, 0, thC[2]);
+  car_yaw_.setOneU(s, 0, thdC[2]);
+  car_roll_.setOneQ(s, 0, thC[1]);
+  car_roll_.setOneU(s, 0, thdC[1]);
+  car_slide_.setOneQ(s, 0, sl);
+  car_slide_.setOneU(s, 0, sl_dot);
+  car_.setOneQ(s, 0, thC[0]);
+  car_.setOneU(s, 0, thdC[0]);
+  // trucks: absolute lateral, vertical and XYZ angles
+  for (int i = 0; i < 2; ++i) {
+    const int b = truckBase(i);
+    truck_x_[i].setOneQ(s, 0, -q[b]);
+    truck_x_[i].setOneU(s, 0, -qd[b]);
+    truck_z_[i].setOneQ(s, 0, q[b + 1]);
+    truck_z_[i].setOneU(s, 0, qd[b + 1]);
+    const Vec3 th = anglesAt(q, b + 2), thd = anglesAt(qd, b + 2);
+    for (int k = 0; k < 3; ++k) {
+      truck_[i].setOneQ(s, k, th[k]);
+      truck_[i].setOneU(s, k, thd[k]);
+    }
+  }
+  const Vec3 pF = fromPaper(q[X6], q[Y6], q[Z6]), vF = fromPaper(qd[X6], qd[Y6], qd[Z6]);
+  for (int k = 0; k < 3; ++k) {
+    freight_.setOneQ(s, k, pF[k]);
+    freight_.setOneU(s, k, vF[k]);
+  }
+  // bolsters: the paper's absolute z and angles -> slide along A's vertical at the plate
+  // and Gimbal angles relative to A (closed form, exact)
+  const Rotation& R_C = R_A;
+  const Vec3& w_C = w_A;
+  const Vec3 cg_C = Vec3(0, 0, carbody_cg_z_in_) + p_A;
+  const Vec3& vC = v_A;
+  const Vec3 e = R_C * Vec3(0, 0, 1);
+  for (int i = 0; i < 2; ++i) {
+    const int b = bolsterBase(i);
+    const Vec3 thB = anglesAt(q, b + 1), thdB = anglesAt(qd, b + 1);
+    const Rotation R_B = rotationOf(thB);
+    const Vec3 th_rel = (~R_C * R_B).convertRotationToBodyFixedXYZ();
+    const Vec3 w_B = angVelOf(thB, thdB);
+    const Vec3 thd_rel = xyzDotOf(th_rel, ~R_C * (w_B - w_C));
+    const Vec3 arm = R_C * plate_on_carbody_[i];
+    const Vec3 P1 = cg_C + arm;
+    const Vec3 c = R_B * plate_on_bolster_;   // bolster CG -> plate, ground
+    const double slide = (bolster_cg_z_in_ + q[b] - P1[2] + c[2]) / e[2];
+    const Vec3 v_known = vC + w_C % arm + w_C % (slide * e) - w_B % c;
+    const double slide_dot = (qd[b] - v_known[2]) / e[2];
+    bolster_slide_[i].setOneQ(s, 0, slide);
+    bolster_slide_[i].setOneU(s, 0, slide_dot);
+    for (int k = 0; k < 3; ++k) {
+      bolster_[i].setOneQ(s, k, th_rel[k]);
+      bolster_[i].setOneU(s, k, thd_rel[k]);
+    }
+  }
+}
+
+void SimbodyModel::paperState(Eigen::VectorXd& q, Eigen::VectorXd& qd) const {
+  const State& s = state_;
+  q.setZero(kN);
+  qd.setZero(kN);
+  const Vec3 thC(car_.getOneQ(s, 0), car_roll_.getOneQ(s, 0), car_yaw_.getOneQ(s, 0));
+  const Vec3 thdC(car_.getOneU(s, 0), car_roll_.getOneU(s, 0), car_yaw_.getOneU(s, 0));
+  const Vec3 pC = toPaper(car_.getBodyOriginLocation(s) - Vec3(0, 0, carbody_cg_z_in_));
+  const Vec3 vC = toPaper(car_.getBodyOriginVelocity(s));
+  for (int k = 0; k < 3; ++k) {
+    q[X1 + k] = pC[k];
+    qd[X1 + k] = vC[k];
+  }
+  storeAngles(thC, q, PSI1);
+  storeAngles(thdC, qd, PSI1);
+  for (int i = 0; i < 2; ++i) {
+    const int b = bolsterBase(i);
+    q[b] = bolster_[i].getBodyOriginLocation(s)[2] - bolster_cg_z_in_;
+    qd[b] = bolster_[i].getBodyOriginVelocity(s)[2];
+    const Vec3 th = bolster_[i].getBodyRotation(s).convertRotationToBodyFixedXYZ();
+    storeAngles(th, q, b + 1);
+    storeAngles(xyzDotOf(th, bolster_[i].getBodyAngularVelocity(s)), qd, b + 1);
+    const int t = truckBase(i);
+    q[t] = -truck_x_[i].getOneQ(s, 0);
+    qd[t] = -truck_x_[i].getOneU(s, 0);
+    q[t + 1] = truck_z_[i].getOneQ(s, 0);
+    qd[t + 1] = truck_z_[i].getOneU(s, 0);
+    storeAngles(Vec3(truck_[i].getOneQ(s, 0), truck_[i].getOneQ(s, 1), truck_[i].getOneQ(s, 2)), q, t + 2);
+    storeAngles(Vec3(truck_[i].getOneU(s, 0), truck_[i].getOneU(s, 1), truck_[i].getOneU(s, 2)), qd, t + 2);
+  }
+  const Vec3 pF = toPaper(Vec3(freight_.getOneQ(s, 0), freight_.getOneQ(s, 1), freight_.getOneQ(s, 2)));
+  const Vec3 vF = toPaper(Vec3(freight_.getOneU(s, 0), freight_.getOneU(s, 1), freight_.getOneU(s, 2)));
+  for (int k = 0; k < 3; ++k) {
+    q[X6 + k] = pF[k];
+    qd[X6 + k] = vF[k];
+  }
+}
+
+void SimbodyModel::paperAccelerations(const Eigen::Ref<const Eigen::VectorXd>& qd,
+                                      Eigen::VectorXd& qdd) const {
+  const State& s = state_;
+  qdd.setZero(kN);
+  const Vec3 aC = toPaper(car_.getBodyOriginAcceleration(s));
+  for (int k = 0; k < 3; ++k) qdd[X1 + k] = aC[k];
+  storeAngles(Vec3(car_.getOneUDot(s, 0), car_roll_.getOneUDot(s, 0), car_yaw_.getOneUDot(s, 0)), qdd, PSI1);
+  for (int i = 0; i < 2; ++i) {
+    const int b = bolsterBase(i);
+    qdd[b] = bolster_[i].getBodyOriginAcceleration(s)[2];
+    const Vec3 th = bolster_[i].getBodyRotation(s).convertRotationToBodyFixedXYZ();
+    const Vec2 cosxy(std::cos(th[0]), std::cos(th[1])), sinxy(std::sin(th[0]), std::sin(th[1]));
+    const Vec3 thd = anglesAt(qd, b + 1);
+    storeAngles(Rotation::convertAngAccInParentToBodyXYZDotDot(cosxy, sinxy, 1.0 / cosxy[1], thd,
+                                                               bolster_[i].getBodyAngularAcceleration(s)),
+                qdd, b + 1);
+    const int t = truckBase(i);
+    qdd[t] = -truck_x_[i].getOneUDot(s, 0);
+    qdd[t + 1] = truck_z_[i].getOneUDot(s, 0);
+    storeAngles(Vec3(truck_[i].getOneUDot(s, 0), truck_[i].getOneUDot(s, 1), truck_[i].getOneUDot(s, 2)),
+                qdd, t + 2);
+  }
+  const Vec3 aF = toPaper(Vec3(freight_.getOneUDot(s, 0), freight_.getOneUDot(s, 1), freight_.getOneUDot(s, 2)));
+  for (int k = 0; k < 3; ++k) qdd[X6 + k] = aF[k];
+}
+
+Eigen::VectorXd SimbodyModel::accelerations(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
+  ++evaluations_;
+  setPaperState(t, q, qd);
+  system_.realize(state_, Stage::Acceleration);
+  Eigen::VectorXd qdd;
+  paperAccelerations(qd, qdd);
+  return qdd;
+}
+
+// ------------------------------------------------------------------ energies
+
+double SimbodyModel::kineticEnergy() const { return system_.calcKineticEnergy(state_); }
+
+double SimbodyModel::potentialEnergy() const {
+  double V = 0.0;
+  for (const Element* e : elements_) V += e->last().potential_energy_in_lb;
+  // gravity, relative to the free-length positions (V_G = sum W_i dz_i, App. A)
+  V += weights_lb_[0] * (car_.getBodyOriginLocation(state_)[2] - carbody_cg_z_in_);
+  for (int i = 0; i < 2; ++i) {
+    V += weights_lb_[1 + i] * (bolster_[i].getBodyOriginLocation(state_)[2] - bolster_cg_z_in_);
+    V += weights_lb_[3 + i] * truck_z_[i].getOneQ(state_, 0);
+  }
+  V += weights_lb_[5] * freight_.getOneQ(state_, 2);
+  return V;
+}
+
+double SimbodyModel::dissipatedPower() const {
+  double P = 0.0;
+  for (const Element* e : elements_) P += e->last().dissipated_power_in_lb_per_s;
+  return P;
+}
+
+double SimbodyModel::inputPower() const {
+  double P = 0.0;
+  for (const Element* e : elements_) P += e->last().input_power_in_lb_per_s;
+  return P;
+}
+
+const DeflectionReport& SimbodyModel::deflection(const std::string& name) const {
+  const auto it = deflection_index_.find(name);
+  if (it == deflection_index_.end()) throw Error("simbody: unknown element '" + name + "'");
+  return elements_[it->second.first]->last().deflections[it->second.second];
+}
+
+// ------------------------------------------------------------------ Engine interface
+
+Eigen::VectorXd SimbodyModel::stateAtRest(const Eigen::VectorXd& q) const {
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(stateSize());
+  y.head(kN) = q.head(kN);
+  return y;
+}
+
+void SimbodyModel::derivative(double t, const Eigen::VectorXd& y, Eigen::VectorXd& ydot) {
+  const Eigen::VectorXd q = y.head(kN), qd = y.segment(kN, kN);
+  const Eigen::VectorXd qdd = accelerations(t, q, qd);
+  ydot.resize(stateSize());
+  ydot.head(kN) = qd;
+  ydot.segment(kN, kN) = qdd;
+  ydot[2 * kN] = dissipatedPower();
+  ydot[2 * kN + 1] = inputPower();
+  if (!ydot.allFinite())
+    throw Error("simbody: the state derivative is not finite at t = " + std::to_string(t) +
+                " s (the run diverged)");
+}
+
+Eigen::VectorXd SimbodyModel::staticEquilibrium(const RailInputs& inputs) {
+  // Newton's method on the generalized forces at rest with the inputs frozen: the residual
+  // is Simbody's M udot = Q(q) (C = 0 at rest), the unknowns the paper's q. Jacobian by
+  // central differences; minimum-norm steps (the longitudinal rigid-body motion y1, y6 is
+  // unrestrained when KC = 0), halved while they do not reduce the residual.
+  struct Unfreeze {
+    SimbodyModel* m;
+    ~Unfreeze() { m->unfreezeInputs(); }
+  } unfreeze{this};
+  freezeInputs(inputs);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(kN);
+  auto residual = [&](const Eigen::VectorXd& q) {
+    accelerations(0.0, q, zero);
+    Vector Mudot;
+    matter_.multiplyByM(state_, state_.getUDot(), Mudot);
+    Eigen::VectorXd r(kN);
+    for (int i = 0; i < kN; ++i) r[i] = Mudot[i];
+    return r;
+  };
+  const double force_scale = weights_lb_[0];
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(kN);
+  Eigen::VectorXd r = residual(q);
+  for (int iter = 0; iter < 60; ++iter) {
+    if (r.lpNorm<Eigen::Infinity>() < 1e-9 * force_scale) return q;
+    Eigen::MatrixXd K(kN, kN);
+    for (int j = 0; j < kN; ++j) {
+      const double h = 1e-7;
+      Eigen::VectorXd qp = q, qm = q;
+      qp[j] += h;
+      qm[j] -= h;
+      K.col(j) = (residual(qp) - residual(qm)) / (2 * h);
+    }
+    Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(K);
+    cod.setThreshold(1e-12);
+    const Eigen::VectorXd step = cod.solve(-r);
+    double lambda = 1.0;
+    Eigen::VectorXd q_new = q + step, r_new = residual(q_new);
+    while (r_new.norm() > r.norm() && lambda > 1e-3) {
+      lambda *= 0.5;
+      q_new = q + lambda * step;
+      r_new = residual(q_new);
+    }
+    q = q_new;
+    r = r_new;
+  }
+  if (r.lpNorm<Eigen::Infinity>() < 1e-9 * force_scale) return q;
+  throw Error("simbody: static equilibrium did not converge (residual " +
+              std::to_string(r.lpNorm<Eigen::Infinity>()) + ")");
+}
+
+void SimbodyModel::channels(double t, const Eigen::VectorXd& y, std::vector<double>& out) {
+  const Eigen::VectorXd q = y.head(kN), qd = y.segment(kN, kN);
+  const Eigen::VectorXd qdd = accelerations(t, q, qd);
+  channels::ChannelInputs in;
+  for (int i = 0; i < kN; ++i) in.q[i] = q[i];
+  in.element = [this](const std::string& name) {
+    // the closed-form model lumps each lateral spring pair (one per side frame) into one
+    // element "lat_END_fwd|aft"; here the two springs are separate elements: sum them
+    if (name.rfind("lat_", 0) == 0 && name.find("_left_") == std::string::npos) {
+      const auto cut = name.rfind('_');
+      const std::string stem = name.substr(0, cut), pos = name.substr(cut);
+      const DeflectionReport& l = deflection(stem + "_left" + pos);
+      const DeflectionReport& r = deflection(stem + "_right" + pos);
+      return channels::ElementState{0.5 * (l.g + r.g), l.spring_force + r.spring_force, true};
+    }
+    const DeflectionReport& d = deflection(name);
+    return channels::ElementState{d.g, d.spring_force, d.engaged};
+  };
+  in.travel_to_solid_in = travel_to_solid_in_;
+  // T5000 points: vertical (z) at the ends, lateral (paper x) at roof and floor, exact
+  for (int k = 0; k < 6; ++k) {
+    const Vec3 a = toPaper(car_.findStationAccelerationInGround(state_, t5000_points_[k]));
+    in.t5000_accel_in_per_s2[k] = k < 2 ? a[2] : a[0];
+  }
+  const Vec3 a_cg = toPaper(car_.getBodyOriginAcceleration(state_));
+  in.cg_lateral_accel_in_per_s2 = a_cg[0];
+  in.cg_vertical_accel_in_per_s2 = a_cg[2];
+  in.freight_accel_in_per_s2 = {qdd[X6], qdd[Y6], qdd[Z6]};
+  in.kinetic_energy_in_lb = kineticEnergy();
+  in.potential_energy_in_lb = potentialEnergy();
+  in.dissipated_energy_in_lb = y.size() > 2 * kN ? y[2 * kN] : 0.0;
+  in.input_work_in_lb = y.size() > 2 * kN + 1 ? y[2 * kN + 1] : 0.0;
+  channels::assembleChannels(in, out);
+}
+
+}  // namespace railcar::simbody
+
+#include "simbody/SimbodyEngine.h"
+
+namespace railcar::simbody {
+
+std::unique_ptr<Engine> makeSimbodyEngine(const VehicleParameters& vehicle, const Scenario& scenario,
+                                          DampingModel damping) {
+  return std::make_unique<SimbodyModel>(vehicle, scenario, SimbodyOptions{damping});
+}
+
+}  // namespace railcar::simbody

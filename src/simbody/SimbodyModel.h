@@ -1,0 +1,128 @@
+#pragma once
+// The 27-DOF box car of the paper built from bodies, mobilizers and force elements in
+// Simbody 3.7 (docs/simbody.md): the same vehicle and scenario data as the closed-form
+// engine, exact kinematics instead of the paper's linearized deflections.
+//
+// Bodies and mobilizers (Simbody ground: X right, Y forward, Z up, src/simbody/Frames.h):
+//   car body   ground --Slider X--> --Slider Z--> --Pin yaw (Z)--> --Pin roll (Y)--> A
+//              --Slider along A's longitudinal axis--> --Pin pitch (X)--> car body     6
+//              (massless intermediates; the car's angles are the body-fixed Z-Y-X sequence
+//              yaw, roll, pitch that the paper's kinetic energy implies)
+//   bolster    A --Slider along A's vertical at the center plate--> massless
+//              --Gimbal about the center pin--> bolster                             2 x 4
+//              (the pin follows the car's plate laterally in A exactly; the car body slides
+//              longitudinally and pitches on its plates, the bolster does not: Table 1)
+//   truck      ground --Slider X--> massless --Slider Z--> massless --Gimbal--> truck 2 x 5
+//   freight    Translation from ground (point mass)                               3
+// The engine's state y = [q; qdot; dissipated energy; input work] uses the paper's
+// coordinates q1..q27 (docs/model.md); setPaperState() and paperAccelerations() are the
+// one place that converts between them and Simbody's q, u.
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Simbody.h>
+
+#include "model/VehicleParameters.h"
+#include "scenario/Scenario.h"
+#include "sim/Engine.h"
+#include "simbody/forces/Element.h"
+
+namespace railcar::simbody {
+
+constexpr int kN = 27;
+
+struct SimbodyOptions {
+  DampingModel damping;      // overrides the vehicle file's damping.model
+};
+
+class SimbodyModel : public Engine {
+ public:
+  SimbodyModel(const VehicleParameters& vehicle, const Scenario& scenario,
+               const SimbodyOptions& options);
+  SimbodyModel(const SimbodyModel&) = delete;
+  SimbodyModel& operator=(const SimbodyModel&) = delete;
+
+  std::string name() const override { return "simbody"; }
+  int numCoordinates() const override { return kN; }
+  int stateSize() const override { return 2 * kN + 2; }
+  RailInputs railInputs(double t) const override { return inputs_->track().at(t); }
+  Eigen::VectorXd staticEquilibrium(const RailInputs& inputs) override;
+  Eigen::VectorXd stateAtRest(const Eigen::VectorXd& q) const override;
+  void derivative(double t, const Eigen::VectorXd& y, Eigen::VectorXd& ydot) override;
+  const std::vector<std::string>& channelNames() const override { return channel_names_; }
+  void channels(double t, const Eigen::VectorXd& y, std::vector<double>& values) override;
+  long evaluationCount() const override { return evaluations_; }
+
+  // ---- access for tests and tools
+  int numMobilities() const { return matter_.getNumMobilities(); }
+  int numBodies() const;   // massive bodies (6)
+  const SimTK::MultibodySystem& system() const { return system_; }
+  const SimTK::SimbodyMatterSubsystem& matter() const { return matter_; }
+  /// The working state (set by setPaperState()).
+  const SimTK::State& state() const { return state_; }
+  /// Sets the working state from the paper's coordinates and rates at time t (not realized).
+  void setPaperState(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
+                     const Eigen::Ref<const Eigen::VectorXd>& qd);
+  /// Paper coordinates and rates of the working state (Stage::Velocity).
+  void paperState(Eigen::VectorXd& q, Eigen::VectorXd& qd) const;
+  /// Paper accelerations of the working state (Stage::Acceleration), given its paper rates.
+  void paperAccelerations(const Eigen::Ref<const Eigen::VectorXd>& qd, Eigen::VectorXd& qdd) const;
+  /// Sets (t, q, qd), realizes to Acceleration. Returns the paper accelerations.
+  Eigen::VectorXd accelerations(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd);
+  /// Inputs held at `inputs` (zero rates) until unfreezeInputs().
+  void freezeInputs(const RailInputs& inputs) { inputs_->freeze(inputs); }
+  void unfreezeInputs() { inputs_->unfreeze(); }
+
+  /// Energies of the working state (realized to Dynamics): E (Simbody's exact kinetic
+  /// energy), V = springs + gravity relative to the free-length positions.
+  double kineticEnergy() const;
+  double potentialEnergy() const;
+  double dissipatedPower() const;
+  double inputPower() const;
+
+  const std::vector<const Element*>& elements() const { return elements_; }
+  /// The deflection report named `name` from the last force evaluation (throws if unknown).
+  const DeflectionReport& deflection(const std::string& name) const;
+  double freeLengthGap_in() const { return gap_in_; }
+  double verticalWedgeDamping_lb_s_per_in() const { return c_vertical_; }
+
+ private:
+  void build(const VehicleParameters& v, const Scenario& scenario, DampingModel damping);
+  template <class E, class... Args>
+  E* add(Args&&... args);
+
+  SimTK::MultibodySystem system_;
+  SimTK::SimbodyMatterSubsystem matter_;
+  SimTK::GeneralForceSubsystem forces_;
+  SimTK::MobilizedBody::Slider car_x_, car_z_, car_slide_;
+  SimTK::MobilizedBody::Pin car_yaw_, car_roll_;
+  SimTK::MobilizedBody::Pin car_;       // the car body (on its pitch pin)
+  SimTK::MobilizedBody::Slider bolster_slide_[2];
+  SimTK::MobilizedBody::Gimbal bolster_[2];
+  SimTK::MobilizedBody::Slider truck_x_[2], truck_z_[2];
+  SimTK::MobilizedBody::Gimbal truck_[2];
+  SimTK::MobilizedBody::Translation freight_;
+  SimTK::State state_;
+  std::shared_ptr<InputSource> inputs_;
+  std::vector<const Element*> elements_;
+  std::unordered_map<std::string, std::pair<int, int>> deflection_index_;
+
+  // geometry (Simbody frames)
+  double carbody_cg_z_in_ = 0.0, bolster_cg_z_in_ = 0.0;
+  SimTK::Vec3 plate_on_carbody_[2];     // center plate on the car body, car frame
+  SimTK::Vec3 plate_on_bolster_;        // center plate on the bolster, bolster frame
+  SimTK::Vec3 t5000_points_[6];         // car frame: front/rear vertical, roof, floor
+  double weights_lb_[6] = {};           // car, bolster f/r, truck f/r, freight
+  double travel_to_solid_in_ = 0.0;
+  double gap_in_ = 0.0;
+  double c_vertical_ = 0.0;
+  double gravity_in_per_s2_ = 0.0;
+
+  std::vector<std::string> channel_names_;
+  long evaluations_ = 0;
+};
+
+}  // namespace railcar::simbody

@@ -1,0 +1,59 @@
+// The command line runs the Simbody engine end to end: `railcar static` and `railcar run`
+// with --engine simbody, and their outputs agree with the closed-form engine where they must.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+struct Result {
+  int exit_code;
+  std::string out, err;
+};
+
+Result run(const std::string& args) {
+  const auto dir = std::filesystem::temp_directory_path() / ("railcar_simbody_cli_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string out = (dir / "out.txt").string(), err = (dir / "err.txt").string();
+  const int status = std::system((std::string(RAILCAR_BINARY) + " " + args + " >" + out + " 2>" + err).c_str());
+  auto slurp = [](const std::string& p) {
+    std::ifstream f(p);
+    std::stringstream s;
+    s << f.rdbuf();
+    return s.str();
+  };
+  return {WEXITSTATUS(status), slurp(out), slurp(err)};
+}
+
+TEST(SimbodyCli, StaticAgreesWithTheClosedForm) {
+  const Result s = run("static --engine simbody --scenario bounce --json");
+  const Result c = run("static --engine closedform --scenario bounce --json");
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  const auto js = nlohmann::json::parse(s.out), jc = nlohmann::json::parse(c.out);
+  EXPECT_EQ(js["engine"], "simbody");
+  for (const char* k : {"carbody_z_in", "bolster_front_z_in", "bolster_rear_z_in", "truck_front_z_in",
+                        "truck_rear_z_in", "freight_z_in"})
+    EXPECT_NEAR(js[k].get<double>(), jc[k].get<double>(), 1e-6) << k;
+}
+
+TEST(SimbodyCli, RunWritesTheStandardOutputs) {
+  const auto dir = std::filesystem::temp_directory_path() / ("railcar_simbody_run_" + std::to_string(::getpid()));
+  const Result r = run("run --engine simbody --duration-s 0.2 --quiet --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "timeseries.csv"));
+  std::ifstream f(dir / "summary.json");
+  const auto j = nlohmann::json::parse(f);
+  EXPECT_EQ(j["run"]["engine"], "simbody");
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
