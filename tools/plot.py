@@ -762,7 +762,9 @@ def load_compare(dirs):
     if not os.path.isdir(d):
         raise PlotError(f"{d}: no such directory")
     csv_path = os.path.join(d, "compare.csv")
-    if os.path.isfile(csv_path):
+    # railcar compare's compare.csv is a table of differences (first column "channel"); only a
+    # compare.csv on a time base (first column time_s) holds ENGINE:CHANNEL columns
+    if os.path.isfile(csv_path) and _first_column(csv_path) == "time_s":
         ts = read_timeseries(csv_path)
         labels = []
         for n in ts.names:
@@ -782,6 +784,11 @@ def load_compare(dirs):
     if len(runs) < 2:
         raise PlotError(f"{d}: holds neither compare.csv nor two run directories (*/timeseries.csv)")
     return [load_run_for_compare(os.path.dirname(p)) for p in runs]
+
+
+def _first_column(path):
+    with open(path) as f:
+        return f.readline().strip().split(",")[0]
 
 
 class _SubSeries(TimeSeries):

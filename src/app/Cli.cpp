@@ -12,6 +12,7 @@
 
 #include "app/AnalysisCommands.h"
 #include "app/CommonOptions.h"
+#include "app/CompareCommand.h"
 #include "app/Plotting.h"
 #include "app/ValidateCommand.h"
 #include "core/Error.h"
@@ -200,6 +201,9 @@ int runCli(int argc, char** argv) {
   ValidateOptions validate;
   auto* validate_cmd = addValidateCommand(app, validate);
 
+  CompareOptions compare;
+  auto* compare_cmd = addCompareCommand(app, compare);
+
   BenchOptions bench;
   auto* bench_cmd = app.add_subcommand("bench", "wall time per simulated second of a scenario");
   addModelOptions(bench_cmd, bench.model, ModelOptionSet{/*speed=*/true, /*duration=*/true});
@@ -220,6 +224,7 @@ int runCli(int argc, char** argv) {
     if (*static_cmd) return staticCommand(st);
     if (*bench_cmd) return benchCommand(bench);
     if (*validate_cmd) return runValidateCommand(validate);
+    if (*compare_cmd) return runCompareCommand(compare);
     if (analysis.selected()) return analysis.run();
   } catch (const std::exception& e) {
     std::cerr << "railcar: error: " << e.what() << "\n";

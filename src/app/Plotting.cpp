@@ -69,7 +69,7 @@ std::string plotInterpreter() {
 
 std::string plotScript() { return std::string(RAILCAR_SOURCE_DIR) + "/tools/plot.py"; }
 
-PlotStatus plotRunDirectory(const std::string& dir, std::ostream& diagnostics) {
+PlotStatus plotDirectory(const std::string& kind, const std::string& dir, std::ostream& diagnostics) {
   // the run's own output comes first
   std::cout.flush();
   std::fflush(stdout);
@@ -90,7 +90,7 @@ PlotStatus plotRunDirectory(const std::string& dir, std::ostream& diagnostics) {
     diagnostics << "railcar: plot failed: the plotting tool " << script << " is missing; the run's files are written\n";
     return PlotStatus::Failed;
   }
-  const SpawnResult r = spawnAndWait({python, script, "run", dir}, false);
+  const SpawnResult r = spawnAndWait({python, script, kind, dir}, false);
   if (!r.started) {
     diagnostics << "railcar: plot failed: cannot start " << python << ": " << std::strerror(r.error)
                 << "; the run's files are written\n";
@@ -102,11 +102,15 @@ PlotStatus plotRunDirectory(const std::string& dir, std::ostream& diagnostics) {
     return PlotStatus::Failed;
   }
   if (r.exit_code != 0) {
-    diagnostics << "railcar: plot failed: " << script << " run " << dir << " exited with status " << r.exit_code
+    diagnostics << "railcar: plot failed: " << script << " " << kind << " " << dir << " exited with status " << r.exit_code
                 << "; the run's files are written\n";
     return PlotStatus::Failed;
   }
   return PlotStatus::Plotted;
+}
+
+PlotStatus plotRunDirectory(const std::string& dir, std::ostream& diagnostics) {
+  return plotDirectory("run", dir, diagnostics);
 }
 
 }  // namespace railcar::app

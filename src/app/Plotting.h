@@ -26,4 +26,7 @@ std::string plotScript();
 /// plotting never changes the outcome of the run that wrote DIR.
 PlotStatus plotRunDirectory(const std::string& dir, std::ostream& diagnostics);
 
+/// The same for another figure kind of tools/plot.py ("compare", "sweep"): `plot.py KIND DIR`.
+PlotStatus plotDirectory(const std::string& kind, const std::string& dir, std::ostream& diagnostics);
+
 }  // namespace railcar::app

@@ -98,8 +98,26 @@ TEST(Cli, BadInputGivesClearErrorAndNonZeroExit) {
   EXPECT_NE(run("frobnicate").exit_code, 0);
 }
 
+TEST(Cli, CompareWritesTheContractKeysForBothEngines) {
+  const std::string out = tempDir("compare");
+  const Result r = run("compare --scenario bounce --duration-s 0.3 --quiet --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  nlohmann::json j;
+  std::ifstream(out + "/compare.json") >> j;
+  ASSERT_TRUE(j["channels"].contains("centerplate_front_lb"));
+  for (const char* key : {"max_abs_diff", "rms_diff", "max_abs_diff_over_pp", "rms_diff_over_pp", "time_of_max_diff_s"})
+    EXPECT_TRUE(j["channels"]["centerplate_front_lb"].contains(key)) << key;
+  // the static state is the same in both engines; a bounce run of 0.3 s stays close (docs/simbody.md)
+  EXPECT_LT(j["channels"]["centerplate_front_lb"]["max_abs_diff_over_pp"].get<double>(), 0.05);
+  for (const char* engine : {"closedform", "simbody"})
+    EXPECT_TRUE(std::filesystem::exists(out + "/" + engine + "/timeseries.csv")) << engine;
+  const Result bad = run("compare --engines closedform,nosuch --quiet");
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_EQ(bad.err, "railcar: error: --engines: expected REFERENCE,OTHER from closedform, simbody; got 'closedform,nosuch'\n");
+}
+
 TEST(Cli, EveryCommandHasHelp) {
-  for (const char* cmd : {"", "run", "static", "bench"}) {
+  for (const char* cmd : {"", "run", "static", "bench", "compare", "validate", "sweep", "modes", "spectrum"}) {
     const Result r = run(std::string(cmd) + " --help");
     EXPECT_EQ(r.exit_code, 0) << cmd;
     EXPECT_NE(r.out.find("--"), std::string::npos) << cmd;

@@ -1,0 +1,96 @@
+#include "app/CompareCommand.h"
+
+#include <filesystem>
+#include <iostream>
+#include <thread>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "analysis/Compare.h"
+#include "app/Plotting.h"
+#include "core/Error.h"
+#include "output/CsvWriter.h"
+#include "output/Summary.h"
+#include "sim/Simulation.h"
+
+namespace railcar::app {
+
+CLI::App* addCompareCommand(CLI::App& app, CompareOptions& o) {
+  auto* cmd = app.add_subcommand(
+      "compare", "run a scenario on two engines and compare every channel; write DIR/compare.json, "
+                 "DIR/compare.csv and each run in DIR/ENGINE/");
+  // --engine is replaced by --engines for this command
+  addModelOptions(cmd, o.model, ModelOptionSet{/*speed=*/true, /*duration=*/true});
+  cmd->remove_option(cmd->get_option("--engine"));
+  cmd->add_option("--engines", o.engines, "REFERENCE,OTHER engines (closedform, simbody)")->capture_default_str();
+  addIntegratorOptions(cmd, o.integrator);
+  cmd->add_option("--out", o.out, "output directory (default: out/compare-SCENARIO)");
+  cmd->add_option("--top", o.top, "rows of the ranked table")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_flag("--plot", o.plot, "then draw DIR/plots/compare.png with tools/plot.py (needs python3-matplotlib)");
+  cmd->add_flag("--quiet", o.quiet, "no progress messages");
+  return cmd;
+}
+
+int runCompareCommand(const CompareOptions& o) {
+  const auto comma = o.engines.find(',');
+  const std::string a = o.engines.substr(0, comma);
+  const std::string b = comma == std::string::npos ? "" : o.engines.substr(comma + 1);
+  const auto& known = engineNames();
+  for (const std::string& e : {a, b})
+    if (std::find(known.begin(), known.end(), e) == known.end())
+      throw Error("--engines: expected REFERENCE,OTHER from closedform, simbody; got '" + o.engines + "'");
+  const Loaded l = loadModel(o.model);
+  const IntegratorOptions io = integratorOptions(o.integrator);
+  // one engine per thread: independent systems (docs/analysis.md)
+  RunResult ra, rb;
+  std::exception_ptr ea, eb;
+  auto run = [&](const std::string& name, RunResult& r, std::exception_ptr& err) {
+    try {
+      auto engine = makeEngine(name, l.vehicle, l.scenario);
+      r = simulate(*engine, l.scenario, io);
+    } catch (...) {
+      err = std::current_exception();
+    }
+  };
+  if (!o.quiet) std::cerr << "compare: running " << a << " and " << b << "\n";
+  std::thread other([&] { run(b, rb, eb); });
+  run(a, ra, ea);
+  other.join();
+  if (ea) std::rethrow_exception(ea);
+  if (eb) std::rethrow_exception(eb);
+
+  const analysis::Comparison c = analysis::compareSeries(ra.series, rb.series, a, b);
+  const std::string dir = o.out.empty() ? "out/compare-" + l.scenario.name : o.out;
+  for (const auto& [name, r] : {std::pair<std::string, const RunResult*>{a, &ra}, {b, &rb}}) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir + "/" + name, ec);
+    if (ec) throw Error("--out: cannot create directory '" + dir + "/" + name + "': " + ec.message());
+    nlohmann::json summary = computeSummary(r->series);
+    summary["run"] = {{"engine", name},
+                      {"scenario", l.scenario.name},
+                      {"speed_mph", l.scenario.speed_mph},
+                      {"duration_s", l.scenario.duration_s},
+                      {"damping", dampingName(l.vehicle.damping.model)},
+                      {"freight_location", l.scenario.freight.name},
+                      {"force_evaluations", r->evaluations},
+                      {"wall_time_s", r->wall_time_s}};
+    writeTimeSeriesCsv(r->series, dir + "/" + name + "/timeseries.csv");
+    writeTextFileAtomically(dir + "/" + name + "/summary.json", summary.dump(2) + "\n");
+  }
+  nlohmann::json j = analysis::comparisonJson(c);
+  j["scenario"] = l.scenario.name;
+  j["speed_mph"] = l.scenario.speed_mph;
+  j["duration_s"] = l.scenario.duration_s;
+  writeTextFileAtomically(dir + "/compare.json", j.dump(2) + "\n");
+  writeTextFileAtomically(dir + "/compare.csv", analysis::comparisonCsv(c));
+  std::cout << "railcar compare: " << l.scenario.name << " at " << l.scenario.speed_mph << " mph, "
+            << l.scenario.duration_s << " s\n\n"
+            << analysis::formatComparisonTable(c, static_cast<std::size_t>(o.top)) << "\nwrote " << dir
+            << "/compare.json, " << dir << "/compare.csv and the runs in " << dir << "/" << a << ", " << dir << "/"
+            << b << "\n";
+  if (o.plot) plotDirectory("compare", dir, std::cerr);
+  return 0;
+}
+
+}  // namespace railcar::app
