@@ -2,12 +2,12 @@
 
 #include <cmath>
 #include <Eigen/Cholesky>
-#include <Eigen/QR>
 
 #include "core/Error.h"
 #include "core/Units.h"
 #include "model/WedgeDamping.h"
 #include "output/ChannelAssembly.h"
+#include "solver/StaticEquilibrium.h"
 #include "output/Channels.h"
 
 namespace railcar::closedform {
@@ -248,47 +248,16 @@ void ClosedFormModel::derivative(double t, const Eigen::VectorXd& y, Eigen::Vect
 }
 
 Eigen::VectorXd ClosedFormModel::staticEquilibrium(const RailInputs& inputs) {
-  // Newton's method on the generalized forces at rest, Q(q) = 0, with the inputs frozen. The Jacobian is by central differences (27 x 27, cheap); the
-  // longitudinal rigid-body motion (y1 with y6, unrestrained when KC = 0) makes it
-  // singular, so each step is the minimum-norm least-squares step.
-  Eigen::VectorXd q = Eigen::VectorXd::Zero(kN);
+  // Q(q) at rest with the inputs frozen: M qdd (c = 0 when qd = 0)
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(kN);
   Evaluation ev;
-  auto residual = [&](const Eigen::VectorXd& qq) {
-    evaluate(0.0, qq, zero, ev, &inputs);
+  auto residual = [&](const Eigen::VectorXd& q) {
+    evaluate(0.0, q, zero, ev, &inputs);
     Eigen::Matrix<double, kN, kN, Eigen::RowMajor> M;
-    generated::massMatrix(qq.data(), sym_, M.data());
-    return Eigen::VectorXd(M * ev.qdd);   // = Q(q) at rest (c = 0 when qd = 0)
+    generated::massMatrix(q.data(), sym_, M.data());
+    return Eigen::VectorXd(M * ev.qdd);
   };
-  const double force_scale = weight_on_coordinate_lb_[Z1];
-  Eigen::VectorXd r = residual(q);
-  for (int iter = 0; iter < 50; ++iter) {
-    if (r.lpNorm<Eigen::Infinity>() < 1e-9 * force_scale) return q;
-    Eigen::MatrixXd K(kN, kN);
-    for (int j = 0; j < kN; ++j) {
-      const double h = 1e-7;
-      Eigen::VectorXd qp = q, qm = q;
-      qp[j] += h;
-      qm[j] -= h;
-      K.col(j) = (residual(qp) - residual(qm)) / (2 * h);
-    }
-    Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(K);
-    cod.setThreshold(1e-12);
-    Eigen::VectorXd step = cod.solve(-r);
-    // halve the step while it does not reduce the residual (clearance switching)
-    double lambda = 1.0;
-    Eigen::VectorXd q_new = q + step, r_new = residual(q_new);
-    while (r_new.norm() > r.norm() && lambda > 1e-3) {
-      lambda *= 0.5;
-      q_new = q + lambda * step;
-      r_new = residual(q_new);
-    }
-    q = q_new;
-    r = r_new;
-  }
-  if (r.lpNorm<Eigen::Infinity>() < 1e-9 * force_scale) return q;
-  throw Error("closedform: static equilibrium did not converge (residual " +
-              std::to_string(r.lpNorm<Eigen::Infinity>()) + " lb)");
+  return solver::solveStaticEquilibrium(residual, kN, 1e-9 * weight_on_coordinate_lb_[Z1], "closedform");
 }
 
 void ClosedFormModel::channels(double t, const Eigen::VectorXd& y, std::vector<double>& out) {

@@ -1,7 +1,6 @@
 #include "simbody/SimbodyModel.h"
 
 #include <cmath>
-#include <Eigen/QR>
 
 #include "core/Error.h"
 #include "core/Units.h"
@@ -9,6 +8,7 @@
 #include "output/ChannelAssembly.h"
 #include "output/Channels.h"
 #include "simbody/Frames.h"
+#include "solver/StaticEquilibrium.h"
 #include "simbody/forces/BolsterTruckAngularSpring.h"
 #include "simbody/forces/CenterPlate.h"
 #include "simbody/forces/Coupler.h"
@@ -442,10 +442,7 @@ void SimbodyModel::derivative(double t, const Eigen::VectorXd& y, Eigen::VectorX
 }
 
 Eigen::VectorXd SimbodyModel::staticEquilibrium(const RailInputs& inputs) {
-  // Newton's method on the generalized forces at rest with the inputs frozen: the residual
-  // is Simbody's M udot = Q(q) (C = 0 at rest), the unknowns the paper's q. Jacobian by
-  // central differences; minimum-norm steps (the longitudinal rigid-body motion y1, y6 is
-  // unrestrained when KC = 0), halved while they do not reduce the residual.
+  // Q(q) at rest with the inputs frozen: Simbody's M udot (C = 0 at rest), on the paper's q
   struct Unfreeze {
     SimbodyModel* m;
     ~Unfreeze() { m->unfreezeInputs(); }
@@ -460,35 +457,7 @@ Eigen::VectorXd SimbodyModel::staticEquilibrium(const RailInputs& inputs) {
     for (int i = 0; i < kN; ++i) r[i] = Mudot[i];
     return r;
   };
-  const double force_scale = weights_lb_[0];
-  Eigen::VectorXd q = Eigen::VectorXd::Zero(kN);
-  Eigen::VectorXd r = residual(q);
-  for (int iter = 0; iter < 60; ++iter) {
-    if (r.lpNorm<Eigen::Infinity>() < 1e-9 * force_scale) return q;
-    Eigen::MatrixXd K(kN, kN);
-    for (int j = 0; j < kN; ++j) {
-      const double h = 1e-7;
-      Eigen::VectorXd qp = q, qm = q;
-      qp[j] += h;
-      qm[j] -= h;
-      K.col(j) = (residual(qp) - residual(qm)) / (2 * h);
-    }
-    Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(K);
-    cod.setThreshold(1e-12);
-    const Eigen::VectorXd step = cod.solve(-r);
-    double lambda = 1.0;
-    Eigen::VectorXd q_new = q + step, r_new = residual(q_new);
-    while (r_new.norm() > r.norm() && lambda > 1e-3) {
-      lambda *= 0.5;
-      q_new = q + lambda * step;
-      r_new = residual(q_new);
-    }
-    q = q_new;
-    r = r_new;
-  }
-  if (r.lpNorm<Eigen::Infinity>() < 1e-9 * force_scale) return q;
-  throw Error("simbody: static equilibrium did not converge (residual " +
-              std::to_string(r.lpNorm<Eigen::Infinity>()) + ")");
+  return solver::solveStaticEquilibrium(residual, kN, 1e-9 * weights_lb_[0], "simbody");
 }
 
 void SimbodyModel::channels(double t, const Eigen::VectorXd& y, std::vector<double>& out) {
