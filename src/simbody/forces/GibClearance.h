@@ -10,47 +10,26 @@
 // F = k g, V = 1/2 k g^2; open: 0. Units: in, lb, lb/in.
 // Valid: k >= 0, GIB >= 0, finite; throws railcar::Error.
 #include "simbody/Frames.h"
-#include "simbody/forces/Element.h"
-#include "simbody/forces/PointPair.h"
+#include "simbody/forces/PointClearance.h"
 
 namespace railcar::simbody {
 
-class GibClearance : public Element {
+class GibClearance : public PointClearance {
  public:
   enum class Side { Left, Right };
   GibClearance(const std::string& name, const SimTK::MobilizedBody& bolster,
                const SimTK::Vec3& point_on_bolster, const SimTK::MobilizedBody& truck,
                const SimTK::Vec3& point_on_truck, Side side, double clearance_in,
                double stiffness_lb_per_in)
-      : Element(name), gib_(clearance_in), k_(stiffness_lb_per_in) {
-    requireNonNegative("suspension.gib_clearance_in", gib_);
-    requireNonNegative("suspension.gib_stiffness_lb_per_in", k_);
+      : PointClearance(name, clearance_in, stiffness_lb_per_in) {
+    requireNonNegative("suspension.gib_clearance_in", clearance_in);
+    requireNonNegative("suspension.gib_stiffness_lb_per_in", stiffness_lb_per_in);
     const auto& ground = bolster.getMatterSubsystem().getGround();
     if (side == Side::Left)   // g = GIB - (x_bolster - x_truck)
       pair_ = PointPair(bolster, point_on_bolster, truck, point_on_truck, ground, paperLateral());
     else                      // g = GIB + (x_bolster - x_truck)
       pair_ = PointPair(truck, point_on_truck, bolster, point_on_bolster, ground, paperLateral());
   }
-  void setFreeConfiguration(const SimTK::State& s) override { pair_.setFreeConfiguration(s); }
-
- protected:
-  void evaluate(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>* forces,
-                ElementReport& out) const override {
-    const PointPair::Kinematics k = pair_.kinematics(s);
-    DeflectionReport& d = slot(out, 0, name());
-    d.g = gib_ + k.g;
-    d.gdot = k.gdot;
-    d.engaged = d.g < 0.0;
-    if (d.engaged) {
-      d.spring_force = k_ * d.g;
-      out.potential_energy_in_lb = 0.5 * k_ * d.g * d.g;
-      if (forces) pair_.apply(k, d.spring_force, *forces);
-    }
-  }
-
- private:
-  double gib_, k_;
-  PointPair pair_;
 };
 
 }  // namespace railcar::simbody

@@ -10,42 +10,21 @@
 // contact. Units: in, lb, lb/in. GAP is the free-length gap (docs/model.md [choice 2]).
 // Valid: k >= 0, GAP >= 0, finite. Throws railcar::Error naming the element and parameter.
 #include "simbody/Frames.h"
-#include "simbody/forces/Element.h"
-#include "simbody/forces/PointPair.h"
+#include "simbody/forces/PointClearance.h"
 
 namespace railcar::simbody {
 
-class SideBearing : public Element {
+class SideBearing : public PointClearance {
  public:
   SideBearing(const std::string& name, const SimTK::MobilizedBody& carbody,
               const SimTK::Vec3& pad_on_carbody, const SimTK::MobilizedBody& bolster,
               const SimTK::Vec3& pad_on_bolster, double free_gap_in, double stiffness_lb_per_in)
-      : Element(name), gap_(free_gap_in), k_(stiffness_lb_per_in),
-        pair_(bolster, pad_on_bolster, carbody, pad_on_carbody, bolster.getMatterSubsystem().getGround(),
-              SimTK::UnitVec3(0, 0, 1)) {
+      : PointClearance(name, free_gap_in, stiffness_lb_per_in) {
     requireNonNegative("side_bearing free-length gap (in)", free_gap_in);
     requireNonNegative("side_bearing.stiffness_lb_per_in", stiffness_lb_per_in);
+    pair_ = PointPair(bolster, pad_on_bolster, carbody, pad_on_carbody, bolster.getMatterSubsystem().getGround(),
+                      SimTK::UnitVec3(0, 0, 1));
   }
-  void setFreeConfiguration(const SimTK::State& s) override { pair_.setFreeConfiguration(s); }
-
- protected:
-  void evaluate(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>* forces,
-                ElementReport& out) const override {
-    const PointPair::Kinematics k = pair_.kinematics(s);
-    DeflectionReport& d = slot(out, 0, name());
-    d.g = gap_ + k.g;
-    d.gdot = k.gdot;
-    d.engaged = d.g < 0.0;
-    if (d.engaged) {
-      d.spring_force = k_ * d.g;
-      out.potential_energy_in_lb = 0.5 * k_ * d.g * d.g;
-      if (forces) pair_.apply(k, d.spring_force, *forces);
-    }
-  }
-
- private:
-  double gap_, k_;
-  PointPair pair_;
 };
 
 }  // namespace railcar::simbody
