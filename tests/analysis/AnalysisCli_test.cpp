@@ -18,17 +18,8 @@
 
 namespace {
 
-struct Result {
-  int exit_code;
-  std::string out, err;
-};
-
-Result run(const std::string& args, const railcar::test::TempDir& dir) {
-  const std::string out = dir.file("stdout"), err = dir.file("stderr");
-  const std::string cmd = std::string(RAILCAR_BINARY) + " " + args + " >" + out + " 2>" + err;
-  const int status = std::system(cmd.c_str());
-  return {WEXITSTATUS(status), railcar::test::readText(out), railcar::test::readText(err)};
-}
+using Result = railcar::test::CommandResult;
+Result run(const std::string& args, const railcar::test::TempDir&) { return railcar::test::runRailcar(args); }
 
 /// A run directory with a 0.4 g, 0.65 Hz sinusoid in freight_lateral_accel_g (20 s at 100 Hz).
 void writeSineRun(const std::string& dir) {

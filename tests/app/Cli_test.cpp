@@ -13,28 +13,12 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "support/TempFiles.h"
+
 namespace {
 
-struct Result {
-  int exit_code;
-  std::string out;
-  std::string err;
-};
-
-Result run(const std::string& args) {
-  const auto dir = std::filesystem::temp_directory_path() / ("railcar_cli_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const std::string out = (dir / "stdout").string(), err = (dir / "stderr").string();
-  const std::string cmd = std::string(RAILCAR_BINARY) + " " + args + " >" + out + " 2>" + err;
-  const int status = std::system(cmd.c_str());
-  auto slurp = [](const std::string& p) {
-    std::ifstream f(p);
-    std::stringstream s;
-    s << f.rdbuf();
-    return s.str();
-  };
-  return {WEXITSTATUS(status), slurp(out), slurp(err)};
-}
+using Result = railcar::test::CommandResult;
+Result run(const std::string& args) { return railcar::test::runRailcar(args); }
 
 std::string tempDir(const std::string& name) {
   auto d = std::filesystem::temp_directory_path() / ("railcar_cli_" + std::to_string(::getpid()) + "_" + name);

@@ -12,26 +12,12 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "support/TempFiles.h"
+
 namespace {
 
-struct Result {
-  int exit_code;
-  std::string out, err;
-};
-
-Result run(const std::string& args) {
-  const auto dir = std::filesystem::temp_directory_path() / ("railcar_simbody_cli_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const std::string out = (dir / "out.txt").string(), err = (dir / "err.txt").string();
-  const int status = std::system((std::string(RAILCAR_BINARY) + " " + args + " >" + out + " 2>" + err).c_str());
-  auto slurp = [](const std::string& p) {
-    std::ifstream f(p);
-    std::stringstream s;
-    s << f.rdbuf();
-    return s.str();
-  };
-  return {WEXITSTATUS(status), slurp(out), slurp(err)};
-}
+using Result = railcar::test::CommandResult;
+Result run(const std::string& args) { return railcar::test::runRailcar(args); }
 
 TEST(SimbodyCli, StaticAgreesWithTheClosedForm) {
   const Result s = run("static --engine simbody --scenario bounce --json");

@@ -3,6 +3,8 @@
 // writing whole text files, and editing a shipped file's text in place.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -56,6 +58,21 @@ inline std::string replaced(const std::string& text, const std::string& from, co
     return text;
   }
   return text.substr(0, at) + to + text.substr(at + from.size());
+}
+
+/// Exit code, stdout and stderr of one run of the railcar binary (RAILCAR_BINARY).
+struct CommandResult {
+  int exit_code;
+  std::string out;
+  std::string err;
+};
+
+/// Runs `railcar ARGS` as a user would, in a shell, capturing both streams.
+inline CommandResult runRailcar(const std::string& args) {
+  TempDir scratch;
+  const std::string out = scratch.file("stdout"), err = scratch.file("stderr");
+  const int status = std::system((std::string(RAILCAR_BINARY) + " " + args + " >" + out + " 2>" + err).c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, readText(out), readText(err)};
 }
 
 }  // namespace railcar::test
