@@ -46,6 +46,7 @@ truck:                                # side frames + axles + wheel sets, one ri
 centerplate:
   radius_in: 7                        # e [choice 1]: C-4 "center plate radius 7 in"; listing 000172 E=6.5
   stiffness_lb_per_in: 666000         # K1,K2,K7,K8 per spring, 2 springs per plate [choice 3]: C-4; listing 000194 660000.
+  contact: two_sided                  # two_sided (the paper's energies: the plate can pull) | compression_only (it separates) [choice 18]
 
 side_bearing:
   lateral_offset_in: 25               # C-4 G1; listing 000183 G1=25.
@@ -75,6 +76,7 @@ track:
   lateral_stiffness_lb_per_in: 70000     # K21L..K28L per wheel [choice 5]: C-4; listing 000228 K21L=K21*2./3.
   rail_length_in: 468                    # RL: C-4 "39 ft"; listing 000192 RL=468.
   truck_center_distance_in: 474          # D: C-4 "39.5 ft"; listing 000171 D=474.; d1 = D/2 = 237 (C-4 D1)
+  wheel_contact: two_sided               # vertical track springs: two_sided (the paper's energies) | compression_only (wheels lift) [choice 18]
 
 freight:                              # the 150-lb packaged refrigerator of section 7.1
   weight_lb: 150                      # C-4 FM1*g; listing 000246 FM1=150./386.4

@@ -116,6 +116,8 @@ void ClosedFormModel::buildElements(const VehicleParameters& v, DampingModel dam
     auto starts = [&n](const char* p) { return n.rfind(p, 0) == 0; };
     if (starts("cp_")) {
       e.stiffness_lb_per_in = v.centerplate.stiffness_lb_per_in;
+      // a compression-only plate is a clearance spring with zero gap: it separates
+      if (v.centerplate.contact == ContactLaw::CompressionOnly) e.law = ElementLaw::Clearance;
     } else if (starts("sb_")) {
       e.stiffness_lb_per_in = v.side_bearing.stiffness_lb_per_in;
     } else if (starts("susp_")) {
@@ -135,6 +137,7 @@ void ClosedFormModel::buildElements(const VehicleParameters& v, DampingModel dam
       e.stiffness_lb_per_in = v.track.lateral_stiffness_lb_per_in;
     } else if (starts("track_")) {
       e.stiffness_lb_per_in = v.track.vertical_stiffness_lb_per_in;
+      if (v.track.wheel_contact == ContactLaw::CompressionOnly) e.law = ElementLaw::Clearance;   // wheels lift
     } else if (starts("yaw_")) {
       e.stiffness_lb_per_in = v.suspension.yaw_stiffness_in_lb_per_rad;
     } else if (starts("pitch_")) {

@@ -5,7 +5,8 @@
 //
 // Element laws, all acting on a generated deflection g_e(q, u) (docs/model.md):
 //   linear spring     F = k g                       V = 1/2 k g^2
-//   clearance spring  F = k g   while g < 0, else 0 V = 1/2 k g^2 [g < 0]  (switches delta1..12)
+//   clearance spring  F = k g   while g < 0, else 0 V = 1/2 k g^2 [g < 0]  (switches delta1..12;
+//                     also compression-only center plates and wheels, a zero gap)
 //   viscous damper    F = c gdot                    (C-1 equivalent viscous)
 //   Coulomb damper    F = F0 tanh(gdot / v_eps)     (SGNFUN, regularized: docs/model.md)
 // and the generalized force of each element is Q = -F dg/dq.

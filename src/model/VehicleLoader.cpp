@@ -63,6 +63,8 @@ CenterPlateParameters readCenterPlate(YamlMap& m) {
   CenterPlateParameters c{};
   c.radius_in = m.positive("radius_in", kIn);
   c.stiffness_lb_per_in = m.positive("stiffness_lb_per_in", kStiffness);
+  c.contact = m.choice<ContactLaw>(
+      "contact", {{"two_sided", ContactLaw::TwoSided}, {"compression_only", ContactLaw::CompressionOnly}});
   return c;
 }
 
@@ -121,6 +123,8 @@ TrackParameters readTrack(YamlMap& m) {
   t.lateral_stiffness_lb_per_in = m.positive("lateral_stiffness_lb_per_in", kStiffness);
   t.rail_length_in = m.positive("rail_length_in", kIn);
   t.truck_center_distance_in = m.positive("truck_center_distance_in", kIn);
+  t.wheel_contact = m.choice<ContactLaw>(
+      "wheel_contact", {{"two_sided", ContactLaw::TwoSided}, {"compression_only", ContactLaw::CompressionOnly}});
   return t;
 }
 

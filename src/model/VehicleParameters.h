@@ -43,9 +43,14 @@ struct TruckParameters {  // side frames + wheel sets of one truck, one rigid ma
   double track_spring_lateral_offset_in;    // H, arm of the vertical track springs (listing H4=H5=39)
 };
 
+/// A contact spring that can carry tension (the paper's energies) or only compression
+/// (a plate that separates, a wheel that lifts): docs/model.md [choice 18].
+enum class ContactLaw { TwoSided, CompressionOnly };
+
 struct CenterPlateParameters {
   double radius_in;                 // e (C-4: 7 in; listing E=6.5; docs/model.md)
   double stiffness_lb_per_in;       // K1, K2, K7, K8: each of the 2 springs per plate
+  ContactLaw contact;               // two-sided (paper) or compression-only
 };
 
 struct SideBearingParameters {
@@ -83,6 +88,7 @@ struct TrackParameters {
   double lateral_stiffness_lb_per_in;        // K21L..K28L per wheel (C-4; listing K21*2./3.)
   double rail_length_in;                     // RL (C-4 39 ft; listing RL=468)
   double truck_center_distance_in;           // D (C-4 39.5 ft; listing D=474); d1 = D/2
+  ContactLaw wheel_contact;                  // vertical track springs: two-sided (paper) or compression-only
 };
 
 struct FreightParameters {

@@ -160,7 +160,8 @@ void SimbodyModel::build(const VehicleParameters& v, const Scenario& scenario, D
     const std::string end = kEnd[i];
     add<CenterPlate>("cp_" + end, car_, plate_on_carbody_[i], bolster_[i], plate_on_bolster_,
                      v.centerplate.radius_in, v.centerplate.stiffness_lb_per_in,
-                     "cp_" + end + "_left", "cp_" + end + "_right");
+                     v.centerplate.contact == ContactLaw::CompressionOnly, "cp_" + end + "_left",
+                     "cp_" + end + "_right");
     for (int s = 0; s < 2; ++s) {
       const Vec3 lat = fromPaper(kSideSign[s] * v.side_bearing.lateral_offset_in, 0, 0);
       add<SideBearing>("sb_" + end + "_" + kSide[s], car_, plate_on_carbody_[i] + lat, bolster_[i],
@@ -210,7 +211,8 @@ void SimbodyModel::build(const VehicleParameters& v, const Scenario& scenario, D
       const Vec3 contact_free = Vec3(0, i == 0 ? d1 : -d1, R) + contact;
       const auto rail = s == 0 ? TrackSpring::Rail::Left : TrackSpring::Rail::Right;
       add<TrackSpring>("track_" + tag, truck_[i], contact, contact_free, TrackSpring::Direction::Vertical,
-                       rail, input, v.track.vertical_stiffness_lb_per_in, inputs_);
+                       rail, input, v.track.vertical_stiffness_lb_per_in, inputs_,
+                       v.track.wheel_contact == ContactLaw::CompressionOnly);
       add<TrackSpring>("tracklat_" + tag, truck_[i], contact, contact_free, TrackSpring::Direction::Lateral,
                        rail, input, v.track.lateral_stiffness_lb_per_in, inputs_);
     }

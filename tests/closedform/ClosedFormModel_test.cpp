@@ -337,6 +337,38 @@ TEST(ClosedFormCoupler, CarBodyFollowsTheForcedOscillatorSolution) {
   EXPECT_LT(worst, 2e-3 * A / std::fabs(1 - r * r)) << "r = " << r;
 }
 
+// ------------------------------------------------------------------ contact laws
+
+/// docs/model.md choice 18: the paper's center plates and wheels are two-sided springs;
+/// compression-only contacts let the plate separate and the wheel lift instead of pulling.
+TEST(ClosedFormContact, CompressionOnlyPlatesAndWheelsCarryNoTension) {
+  for (bool compression_only : {false, true}) {
+    Fixture f = load("bounce");
+    const ContactLaw law = compression_only ? ContactLaw::CompressionOnly : ContactLaw::TwoSided;
+    f.vehicle.centerplate.contact = law;
+    f.vehicle.track.wheel_contact = law;
+    ClosedFormModel m = makeModel(f);
+    Eigen::VectorXd q = m.staticEquilibrium(RailInputs{});
+    q[Z1] += 1.0;    // car body lifted 1 in: the plates would be in tension
+    q[Z4] += 1.0;    // front truck lifted 1 in: its wheels would be in tension
+    Evaluation ev;
+    const RailInputs level{};
+    m.evaluate(0.0, q, zeros(), ev, &level);
+    for (const char* e : {"cp_front_left", "cp_rear_right", "track_front_lead_left", "track_front_trail_right"}) {
+      const int k = m.elementIndex(e);
+      ASSERT_GT(ev.g[k], 0.0) << e;   // extended
+      if (compression_only) {
+        EXPECT_FALSE(ev.engaged[k]) << e;
+        EXPECT_EQ(ev.spring_force_lb[k], 0.0) << e;
+      } else {
+        EXPECT_NEAR(ev.spring_force_lb[k], m.elements()[k].stiffness_lb_per_in * ev.g[k], 1e-6) << e;
+      }
+    }
+    // the rear truck stays on its rails either way
+    EXPECT_LT(ev.spring_force_lb[m.elementIndex("track_rear_lead_left")], 0.0);
+  }
+}
+
 // ------------------------------------------------------------------ clearance switches
 
 struct SwitchCase {

@@ -224,6 +224,10 @@ TEST_F(BadVehicle, ImpossibleGeometry) {
 TEST_F(BadVehicle, Damping) {
   EXPECT_EQ(errorOfEdit("model: viscous", "model: linear"),
             message("damping.model", "expected one of: viscous, coulomb; got \"linear\""));
+  EXPECT_EQ(errorOfEdit("contact: two_sided", "contact: glued"),
+            message("centerplate.contact", "expected one of: two_sided, compression_only; got \"glued\""));
+  EXPECT_EQ(errorOfEdit("wheel_contact: two_sided", "wheel_contact: 1"),
+            message("track.wheel_contact", "expected one of: two_sided, compression_only; got 1"));
   EXPECT_EQ(errorOfEdit("equivalent_frequency_hz: rail_joint_passing", "equivalent_frequency_hz: -2"),
             message("damping.equivalent_frequency_hz",
                     "expected a positive number (Hz) or rail_joint_passing, got -2"));

@@ -90,7 +90,7 @@ std::shared_ptr<InputSource> inputSource() {
 TEST(CenterPlateElement, TwoVerticalSpringsAtPlusMinusE) {
   Rig r(Vec3(0, 0, 10), Vec3(0, 0, 10));   // car A, bolster B, plates at the body origins
   const double k = 666000, e = 7;
-  r.install(new CenterPlate("cp", r.a, Vec3(0), r.b, Vec3(0), e, k, "cp_l", "cp_r"));
+  r.install(new CenterPlate("cp", r.a, Vec3(0), r.b, Vec3(0), e, k, false, "cp_l", "cp_r"));
   // car up by 0.01 in: both springs extend by 0.01, the car is pulled down by 2 k 0.01
   r.set(r.a, Vec3(0), Vec3(0, 0, 0.01));
   const ElementReport& rep = r.evaluate();
@@ -108,6 +108,22 @@ TEST(CenterPlateElement, TwoVerticalSpringsAtPlusMinusE) {
   EXPECT_NEAR(rep2.deflections[1].g, -e * std::sin(th), kTol);
   EXPECT_NEAR(r.torque(r.a)[1], -2 * k * e * e * std::sin(th) * std::cos(th), 1e-6);
   EXPECT_NEAR(r.force(r.a).norm(), 0.0, 1e-6);
+}
+
+TEST(CenterPlateElement, CompressionOnlyPlateSeparatesInsteadOfPulling) {
+  Rig r(Vec3(0, 0, 10), Vec3(0, 0, 10));
+  const double k = 666000, e = 7;
+  r.install(new CenterPlate("cp", r.a, Vec3(0), r.b, Vec3(0), e, k, /*compression_only=*/true, "cp_l", "cp_r"));
+  r.set(r.a, Vec3(0), Vec3(0, 0, 0.01));   // car lifted off its plate: no force, no energy
+  const ElementReport& up = r.evaluate();
+  EXPECT_FALSE(up.deflections[0].engaged);
+  EXPECT_EQ(up.deflections[0].spring_force, 0.0);
+  EXPECT_NEAR(r.force(r.a).norm(), 0.0, 1e-12);
+  EXPECT_EQ(up.potential_energy_in_lb, 0.0);
+  r.set(r.a, Vec3(0), Vec3(0, 0, -0.01));  // pressed down: the two springs push the car up
+  const ElementReport& down = r.evaluate();
+  EXPECT_TRUE(down.deflections[1].engaged);
+  EXPECT_NEAR(r.force(r.a)[2], 2 * k * 0.01, 1e-6);
 }
 
 // ------------------------------------------------------------------ side bearing
@@ -332,9 +348,9 @@ TEST(ElementValidation, NamesTheElementAndTheParameter) {
   Rig r(Vec3(0), Vec3(0));
   auto src = inputSource();
   const PointPair pp(r.a, Vec3(0), r.b, Vec3(0), r.a, UnitVec3(0, 0, 1));
-  expectError([&] { CenterPlate("cp_front", r.a, Vec3(0), r.b, Vec3(0), 7, -1, "l", "r"); }, "cp_front",
+  expectError([&] { CenterPlate("cp_front", r.a, Vec3(0), r.b, Vec3(0), 7, -1, false, "l", "r"); }, "cp_front",
               "centerplate.stiffness_lb_per_in");
-  expectError([&] { CenterPlate("cp_front", r.a, Vec3(0), r.b, Vec3(0), 0, 1, "l", "r"); }, "cp_front",
+  expectError([&] { CenterPlate("cp_front", r.a, Vec3(0), r.b, Vec3(0), 0, 1, false, "l", "r"); }, "cp_front",
               "centerplate.radius_in");
   expectError([&] { SideBearing("sb_x", r.a, Vec3(0), r.b, Vec3(0), -0.1, 1); }, "sb_x", "gap");
   expectError([&] { SideBearing("sb_x", r.a, Vec3(0), r.b, Vec3(0), 0.1, NAN); }, "sb_x",
@@ -373,7 +389,7 @@ TEST(ElementEnergy, AppliedPowerMatchesTheDeflectionRates) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   using Maker = std::function<Element*(Rig&)>;
   const std::vector<std::pair<std::string, Maker>> makers = {
-      {"center plate", [](Rig& r) { return new CenterPlate("cp", r.a, Vec3(0, 237, -72.5), r.b, Vec3(0, 0, 4.5), 7, 666000, "l", "r"); }},
+      {"center plate", [](Rig& r) { return new CenterPlate("cp", r.a, Vec3(0, 237, -72.5), r.b, Vec3(0, 0, 4.5), 7, 666000, false, "l", "r"); }},
       {"side bearing", [](Rig& r) { return new SideBearing("sb", r.a, Vec3(-25, 237, -72.5), r.b, Vec3(-25, 0, 4.5), 0.0, 666000); }},
       {"spring group", [](Rig& r) { return new SuspensionSpringGroup("g", r.b, r.a, {Vec3(-39, 0, 0), Vec3(-39, 0, 9.5), 6, 6}, 10420, 0.01, 666000, {"a", "b", "c"}); }},
       {"wedge", [](Rig& r) { return new FrictionWedge("w", PointPair(r.a, Vec3(-39, 6, 9.5), r.b, Vec3(-39, 6, 0), r.a, UnitVec3(0, 0, 1)), FrictionWedge::Law::Coulomb, 0, 2546, 0.1); }},
@@ -403,7 +419,7 @@ TEST(ElementEnergy, AppliedPowerMatchesTheDeflectionRates) {
 /// The potential energy's rate along a motion is sum F_spring gdot (finite differences).
 TEST(ElementEnergy, PotentialEnergyRateIsSpringForceTimesRate) {
   Rig r(Vec3(0, 0, 16.9), Vec3(0, 0, 21.5));
-  r.install(new CenterPlate("cp", r.a, Vec3(0, 237, -72.5), r.b, Vec3(0, 0, 4.5), 7, 666000, "l", "r"));
+  r.install(new CenterPlate("cp", r.a, Vec3(0, 237, -72.5), r.b, Vec3(0, 0, 4.5), 7, 666000, false, "l", "r"));
   const Vec3 rot(0.01, -0.02, 0.03), tr(0.1, -0.2, 0.05), w(0.2, -0.1, 0.3), v(1.0, 2.0, -0.5);
   r.set(r.a, rot, tr, w, v);
   const ElementReport rep = r.evaluate();

@@ -6,9 +6,10 @@
 // Law: per spring, g = n . (p_car - p_bolster) - g_free along the track's vertical n (fixed in
 // ground: no couple; see below), with
 // p_car = (+-e, +-d1, -r1) from the car-body CG and p_bolster = (+-e, 0, +r2) from the
-// bolster CG (paper frame), coincident at the free length. F = k g (two-sided, as the
-// paper's energies: the plate can carry tension, docs/model.md [choice 18]; the channels
-// clip the net reaction at 0). V = 1/2 k g^2. Units: in, lb, lb/in.
+// bolster CG (paper frame), coincident at the free length. F = k g, two-sided as the
+// paper's energies (the plate can carry tension; the channels clip the net reaction at 0),
+// or compression-only (F = k g while g < 0, else 0: the plate separates), docs/model.md
+// [choice 18]. V = 1/2 k g^2 while the spring acts. Units: in, lb, lb/in.
 // Valid: k >= 0, e > 0, finite. Throws railcar::Error naming the element and parameter.
 // Relation to the paper: g = SAA -+ e SAB +- SAI to first order (exact kinematics here).
 // Why vertical and not the bowl's normal: the paper's car body slides longitudinally on its
@@ -30,8 +31,9 @@ class CenterPlate : public Element {
   CenterPlate(const std::string& name, const SimTK::MobilizedBody& carbody,
               const SimTK::Vec3& plate_on_carbody, const SimTK::MobilizedBody& bolster,
               const SimTK::Vec3& plate_on_bolster, double radius_in, double stiffness_lb_per_in,
-              std::string left_name, std::string right_name)
-      : Element(name), k_(stiffness_lb_per_in), names_{std::move(left_name), std::move(right_name)} {
+              bool compression_only, std::string left_name, std::string right_name)
+      : Element(name), k_(stiffness_lb_per_in), compression_only_(compression_only),
+        names_{std::move(left_name), std::move(right_name)} {
     requirePositive("centerplate.radius_in", radius_in);
     requireNonNegative("centerplate.stiffness_lb_per_in", stiffness_lb_per_in);
     const SimTK::UnitVec3 up(0, 0, 1);
@@ -53,6 +55,8 @@ class CenterPlate : public Element {
       DeflectionReport& d = slot(out, side, names_[side]);
       d.g = k.g;
       d.gdot = k.gdot;
+      d.engaged = !compression_only_ || d.g < 0.0;
+      if (!d.engaged) continue;
       d.spring_force = k_ * d.g;
       out.potential_energy_in_lb += 0.5 * k_ * d.g * d.g;
       if (forces) springs_[side].apply(k, d.spring_force, *forces);
@@ -61,6 +65,7 @@ class CenterPlate : public Element {
 
  private:
   double k_;
+  bool compression_only_;
   std::string names_[2];
   PointPair springs_[2];
 };

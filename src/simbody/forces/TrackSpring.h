@@ -8,8 +8,9 @@
 // the free length), d fixed in ground (vertical: +z; lateral: paper +x), and w the rail's
 // displacement along d: vertical w = V_i (positive raises the rail); lateral, left rail
 // w = -R_i, right rail w = +R_i (positive R moves the rail head toward the centerline,
-// docs/model.md "Rail inputs"). F = k g (two-sided, as the paper's energies [choice 18]; the
-// wheel-load channels clip at 0), V = 1/2 k g^2, input power F dg/dt|inputs = -F dw/dt.
+// docs/model.md "Rail inputs"). F = k g, two-sided as the paper's energies (the wheel-load
+// channels clip at 0), or compression-only (F = k g while g < 0, else 0: the wheel lifts),
+// [choice 18]; V = 1/2 k g^2 while it acts, input power F dg/dt|inputs = -F dw/dt.
 // Units: in, lb, lb/in. Valid: k >= 0, finite, input index 0..7; throws railcar::Error.
 // Relation to the paper: g = z4 -+ H sin psi4 +- D sin phi4 - V_i, x4 -+ D sin alpha4 - R sin psi4
 // +- R_i to first order.
@@ -28,9 +29,9 @@ class TrackSpring : public Element {
   TrackSpring(const std::string& name, const SimTK::MobilizedBody& truck,
               const SimTK::Vec3& contact_on_truck, const SimTK::Vec3& contact_free_in_ground,
               Direction direction, Rail rail, int input_index, double stiffness_lb_per_in,
-              std::shared_ptr<const InputSource> inputs)
+              std::shared_ptr<const InputSource> inputs, bool compression_only = false)
       : Element(name), dir_(direction), rail_(rail), index_(input_index), k_(stiffness_lb_per_in),
-        inputs_(std::move(inputs)) {
+        compression_only_(compression_only), inputs_(std::move(inputs)) {
     requireNonNegative(direction == Direction::Vertical ? "track.vertical_stiffness_lb_per_in"
                                                         : "track.lateral_stiffness_lb_per_in",
                        k_);
@@ -66,6 +67,8 @@ class TrackSpring : public Element {
     d.g = k.g - w;
     d.g_input_rate = -wdot;
     if (s.getSystemStage() >= SimTK::Stage::Velocity) d.gdot = k.gdot - wdot;
+    d.engaged = !compression_only_ || d.g < 0.0;
+    if (!d.engaged) return;
     d.spring_force = k_ * d.g;
     out.potential_energy_in_lb = 0.5 * k_ * d.g * d.g;
     out.input_power_in_lb_per_s = d.spring_force * d.g_input_rate;
@@ -77,6 +80,7 @@ class TrackSpring : public Element {
   Rail rail_;
   int index_;
   double k_;
+  bool compression_only_;
   std::shared_ptr<const InputSource> inputs_;
   PointPair pair_;
 };
