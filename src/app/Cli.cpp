@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/AnalysisCommands.h"
+#include "app/AuditCommand.h"
 #include "app/CommonOptions.h"
 #include "app/CompareCommand.h"
 #include "app/Plotting.h"
@@ -204,6 +205,9 @@ int runCli(int argc, char** argv) {
   CompareOptions compare;
   auto* compare_cmd = addCompareCommand(app, compare);
 
+  AuditOptions audit;
+  auto* audit_cmd = addAuditCommand(app, audit);
+
   BenchOptions bench;
   auto* bench_cmd = app.add_subcommand("bench", "wall time per simulated second of a scenario");
   addModelOptions(bench_cmd, bench.model, ModelOptionSet{/*speed=*/true, /*duration=*/true});
@@ -225,6 +229,7 @@ int runCli(int argc, char** argv) {
     if (*bench_cmd) return benchCommand(bench);
     if (*validate_cmd) return runValidateCommand(validate);
     if (*compare_cmd) return runCompareCommand(compare);
+    if (*audit_cmd) return runAuditCommand(audit);
     if (analysis.selected()) return analysis.run();
   } catch (const std::exception& e) {
     std::cerr << "railcar: error: " << e.what() << "\n";

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/Compare.h"
+#include "app/AuditCommand.h"
 #include "app/Plotting.h"
 #include "core/Error.h"
 #include "output/CsvWriter.h"
@@ -33,13 +34,7 @@ CLI::App* addCompareCommand(CLI::App& app, CompareOptions& o) {
 }
 
 int runCompareCommand(const CompareOptions& o) {
-  const auto comma = o.engines.find(',');
-  const std::string a = o.engines.substr(0, comma);
-  const std::string b = comma == std::string::npos ? "" : o.engines.substr(comma + 1);
-  const auto& known = engineNames();
-  for (const std::string& e : {a, b})
-    if (std::find(known.begin(), known.end(), e) == known.end())
-      throw Error("--engines: expected REFERENCE,OTHER from closedform, simbody; got '" + o.engines + "'");
+  const auto [a, b] = parseEnginePair(o.engines);
   const Loaded l = loadModel(o.model);
   const IntegratorOptions io = integratorOptions(o.integrator);
   // one engine per thread: independent systems (docs/analysis.md)

@@ -7,6 +7,7 @@
 #include "core/Units.h"
 #include "model/WedgeDamping.h"
 #include "output/ChannelAssembly.h"
+#include "sim/ForceGroups.h"
 #include "solver/StaticEquilibrium.h"
 #include "output/Channels.h"
 
@@ -92,6 +93,48 @@ ClosedFormModel::ClosedFormModel(const VehicleParameters& v, const Scenario& sce
   weight_on_coordinate_lb_[Z6] = s.m6 * g;
 
   buildElements(v, options.damping, scenario.speed_mph);
+  spring_on_.fill(true);
+  damper_on_.fill(true);
+}
+
+Eigen::VectorXd ClosedFormModel::accelerationsAt(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                                 const RailInputs& frozen) {
+  Evaluation ev;
+  evaluate(0.0, q, qd, ev, &frozen);
+  return ev.qdd;
+}
+
+void ClosedFormModel::setForceGroupEnabled(const std::string& group, bool enabled) {
+  if (group == "gravity") {
+    gravity_on_ = enabled;
+    return;
+  }
+  // element name prefixes of each group (sim/ForceGroups.h); springs and dampers of one
+  // element can belong to different groups (the wedges damp the suspension's deflections)
+  struct Part {
+    const char* prefix;
+    bool spring;
+    bool damper;
+  };
+  std::vector<Part> parts;
+  if (group == "center_plates") parts = {{"cp_", true, true}};
+  else if (group == "side_bearings") parts = {{"sb_", true, true}};
+  else if (group == "spring_groups") parts = {{"susp_", true, false}, {"bottom_", true, true}};
+  else if (group == "wedges") parts = {{"susp_", false, true}, {"lat_", false, true}};
+  else if (group == "lateral_springs") parts = {{"lat_", true, false}};
+  else if (group == "gibs") parts = {{"gib_", true, true}};
+  else if (group == "track_vertical") parts = {{"track_", true, true}};
+  else if (group == "track_lateral") parts = {{"tracklat_", true, true}};
+  else if (group == "yaw_pitch_springs") parts = {{"yaw_", true, true}, {"pitch_", true, true}};
+  else if (group == "freight_cushion") parts = {{"freight_", true, true}};
+  else if (group == "coupler") parts = {{"coupler", true, true}};
+  else throw Error("closedform: unknown force group '" + group + "'");
+  for (int k = 0; k < kNE; ++k)
+    for (const Part& p : parts)
+      if (elements_[k].name.rfind(p.prefix, 0) == 0) {
+        if (p.spring) spring_on_[k] = enabled;
+        if (p.damper) damper_on_[k] = enabled;
+      }
 }
 
 void ClosedFormModel::buildElements(const VehicleParameters& v, DampingModel damping,
@@ -191,12 +234,14 @@ void ClosedFormModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>
     const double gk = ev.g[k];
     ev.gdot[k] = Jqd[k] + ev.g_input_rate[k];
     ev.engaged[k] = e.law == ElementLaw::Spring || gk < 0.0;
-    const double fs = ev.engaged[k] ? e.stiffness_lb_per_in * gk : 0.0;
+    const double fs = ev.engaged[k] && spring_on_[k] ? e.stiffness_lb_per_in * gk : 0.0;
     if (ev.engaged[k]) V += 0.5 * e.stiffness_lb_per_in * gk * gk;
     double fd = 0.0;
-    if (e.damping_lb_s_per_in != 0.0) fd += e.damping_lb_s_per_in * ev.gdot[k];
-    if (e.coulomb_force_lb != 0.0)
-      fd += e.coulomb_force_lb * std::tanh(ev.gdot[k] / coulomb_velocity_in_per_s_);
+    if (damper_on_[k]) {   // (switched off only by the audit)
+      if (e.damping_lb_s_per_in != 0.0) fd += e.damping_lb_s_per_in * ev.gdot[k];
+      if (e.coulomb_force_lb != 0.0)
+        fd += e.coulomb_force_lb * std::tanh(ev.gdot[k] / coulomb_velocity_in_per_s_);
+    }
     ev.spring_force_lb[k] = fs;
     ev.damper_force_lb[k] = fd;
     F[k] = fs + fd;
@@ -207,7 +252,8 @@ void ClosedFormModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>
   for (int i = 0; i < kN; ++i) V += weight_on_coordinate_lb_[i] * ev.q[i];
 
   Eigen::Matrix<double, kN, 1> Qf = -(J.transpose() * F);
-  for (int i = 0; i < kN; ++i) Qf[i] -= weight_on_coordinate_lb_[i];
+  if (gravity_on_)
+    for (int i = 0; i < kN; ++i) Qf[i] -= weight_on_coordinate_lb_[i];
 
   Eigen::Matrix<double, kN, kN, Eigen::RowMajor> M;
   generated::massMatrix(ev.q.data(), sym_, M.data());

@@ -72,6 +72,9 @@ class ClosedFormModel : public Engine {
   const std::vector<std::string>& channelNames() const override { return channel_names_; }
   void channels(double t, const Eigen::VectorXd& y, std::vector<double>& values) override;
   long evaluationCount() const override { return evaluations_; }
+  Eigen::VectorXd accelerationsAt(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                  const RailInputs& frozen) override;
+  void setForceGroupEnabled(const std::string& group, bool enabled) override;
 
   /// Full evaluation at (t, q, qd) with the scenario's inputs at t, or, when
   /// `frozen` is given, with those inputs held still (zero rates).
@@ -99,6 +102,9 @@ class ClosedFormModel : public Engine {
   std::vector<Element> elements_;
   std::array<double, kN> weight_on_coordinate_lb_{};   // m_i g on the z coordinates
   double coulomb_velocity_in_per_s_;
+  // audit masks: which parts of each element act (all, normally)
+  std::array<bool, kNE> spring_on_{}, damper_on_{};
+  bool gravity_on_ = true;
   double vertical_c_ = 0.0;
   std::vector<std::string> channel_names_;
   mutable long evaluations_ = 0;

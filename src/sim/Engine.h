@@ -43,6 +43,18 @@ class Engine {
 
   /// Number of calls to derivative() so far (cost measure for benchmarks).
   virtual long evaluationCount() const = 0;
+
+  // ---- the acceleration audit (src/analysis/Audit.h, `railcar audit`)
+
+  /// Generalized accelerations qdd (paper coordinates) at (q, qd) with the inputs held at
+  /// `frozen` (zero rates).
+  virtual Eigen::VectorXd accelerationsAt(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                          const RailInputs& frozen) = 0;
+
+  /// Switches one force group of forceGroups() on or off (all are on after construction).
+  /// Throws railcar::Error for an unknown group.
+  virtual void setForceGroupEnabled(const std::string& group, bool enabled) = 0;
+
 };
 
 }  // namespace railcar

@@ -58,7 +58,7 @@ Vec3 xyzDotOf(const Vec3& theta, const Vec3& w) {           // XYZ rates from w 
 template <class E, class... Args>
 E* SimbodyModel::add(Args&&... args) {
   auto* impl = new E(std::forward<Args>(args)...);
-  Force::Custom(forces_, impl);   // the force subsystem takes ownership
+  element_forces_.push_back(Force::Custom(forces_, impl));   // the force subsystem takes ownership
   elements_.push_back(impl);
   return impl;
 }
@@ -81,7 +81,7 @@ int SimbodyModel::numBodies() const {
 void SimbodyModel::build(const VehicleParameters& v, const Scenario& scenario, DampingModel damping) {
   gravity_in_per_s2_ = v.gravity_in_per_s2;
   RAILCAR_CHECK(v.gravity_in_per_s2 > 0.0, "simbody", "gravity_in_per_s2 must be > 0");
-  Force::UniformGravity(forces_, matter_, Vec3(0, 0, -v.gravity_in_per_s2));
+  gravity_ = Force::UniformGravity(forces_, matter_, Vec3(0, 0, -v.gravity_in_per_s2));
 
   // ---- geometry: heights above the rail top at the free length (docs/simbody.md)
   const double r1 = v.carbody.cg_above_centerplate_in, r2 = v.bolster.centerplate_above_cg_in;
@@ -460,6 +460,45 @@ Eigen::VectorXd SimbodyModel::staticEquilibrium(const RailInputs& inputs) {
     return r;
   };
   return solver::solveStaticEquilibrium(residual, kN, 1e-9 * weights_lb_[0], "simbody");
+}
+
+Eigen::VectorXd SimbodyModel::accelerationsAt(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                              const RailInputs& frozen) {
+  struct Unfreeze {
+    SimbodyModel* m;
+    ~Unfreeze() { m->unfreezeInputs(); }
+  } unfreeze{this};
+  freezeInputs(frozen);
+  return accelerations(0.0, q, qd);
+}
+
+void SimbodyModel::setForceGroupEnabled(const std::string& group, bool enabled) {
+  auto set = [&](const Force& f) {
+    if (enabled) f.enable(state_);
+    else f.disable(state_);
+  };
+  if (group == "gravity") {
+    set(gravity_);
+    return;
+  }
+  // element name prefixes of each group (sim/ForceGroups.h)
+  std::vector<std::string> prefixes;
+  if (group == "center_plates") prefixes = {"cp_"};
+  else if (group == "side_bearings") prefixes = {"sb_"};
+  else if (group == "spring_groups") prefixes = {"springs_"};
+  else if (group == "wedges") prefixes = {"wedge_"};
+  else if (group == "lateral_springs") prefixes = {"lat_"};
+  else if (group == "gibs") prefixes = {"gib_"};
+  else if (group == "track_vertical") prefixes = {"track_"};
+  else if (group == "track_lateral") prefixes = {"tracklat_"};
+  else if (group == "yaw_pitch_springs") prefixes = {"yaw_", "pitch_"};
+  else if (group == "freight_cushion") prefixes = {"freight"};
+  else if (group == "coupler") prefixes = {"coupler"};
+  else throw Error("simbody: unknown force group '" + group + "'");
+  for (std::size_t i = 0; i < elements_.size(); ++i)
+    for (const auto& p : prefixes)
+      if (elements_[i]->name().rfind(p, 0) == 0) set(element_forces_[i]);
+  system_.realize(state_, Stage::Instance);   // enabling forces invalidates Instance
 }
 
 void SimbodyModel::channels(double t, const Eigen::VectorXd& y, std::vector<double>& out) {

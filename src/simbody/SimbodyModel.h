@@ -55,6 +55,9 @@ class SimbodyModel : public Engine {
   const std::vector<std::string>& channelNames() const override { return channel_names_; }
   void channels(double t, const Eigen::VectorXd& y, std::vector<double>& values) override;
   long evaluationCount() const override { return evaluations_; }
+  Eigen::VectorXd accelerationsAt(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                  const RailInputs& frozen) override;
+  void setForceGroupEnabled(const std::string& group, bool enabled) override;
 
   // ---- access for tests and tools
   int numMobilities() const { return matter_.getNumMobilities(); }
@@ -108,6 +111,8 @@ class SimbodyModel : public Engine {
   SimTK::State state_;
   std::shared_ptr<InputSource> inputs_;
   std::vector<const Element*> elements_;
+  std::vector<SimTK::Force> element_forces_;   // the Force handle of each element, same order
+  SimTK::Force gravity_;
   std::unordered_map<std::string, std::pair<int, int>> deflection_index_;
 
   // geometry (Simbody frames)

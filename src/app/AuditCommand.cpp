@@ -1,0 +1,58 @@
+#include "app/AuditCommand.h"
+
+#include <algorithm>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "analysis/Audit.h"
+#include "core/Error.h"
+#include "sim/Simulation.h"
+
+namespace railcar::app {
+
+std::pair<std::string, std::string> parseEnginePair(const std::string& text) {
+  const auto comma = text.find(',');
+  const std::string a = text.substr(0, comma);
+  const std::string b = comma == std::string::npos ? "" : text.substr(comma + 1);
+  const auto& known = engineNames();
+  for (const std::string& e : {a, b})
+    if (std::find(known.begin(), known.end(), e) == known.end())
+      throw Error("--engines: expected REFERENCE,OTHER from closedform, simbody; got '" + text + "'");
+  return {a, b};
+}
+
+CLI::App* addAuditCommand(CLI::App& app, AuditOptions& o) {
+  auto* cmd = app.add_subcommand(
+      "audit", "compare two engines' accelerations at random states near the static equilibrium, per "
+               "degree of freedom, with the force groups responsible (docs/crosscheck.md)");
+  addModelOptions(cmd, o.model, ModelOptionSet{/*speed=*/true, /*duration=*/false, /*damping=*/true});
+  cmd->remove_option(cmd->get_option("--engine"));
+  cmd->add_option("--engines", o.engines, "REFERENCE,OTHER engines")->capture_default_str();
+  cmd->add_option("--states", o.states, "random states")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--amplitude", o.amplitude, "perturbation of every q (in, rad) and qdot (in/s, rad/s)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--seed", o.seed, "random seed")->capture_default_str();
+  cmd->add_flag("--json", o.json, "print JSON");
+  return cmd;
+}
+
+int runAuditCommand(const AuditOptions& o) {
+  const auto [a, b] = parseEnginePair(o.engines);
+  const Loaded l = loadModel(o.model);
+  auto ref = makeEngine(a, l.vehicle, l.scenario);
+  auto other = makeEngine(b, l.vehicle, l.scenario);
+  analysis::AuditOptions ao;
+  ao.states = o.states;
+  ao.amplitude = o.amplitude;
+  ao.seed = o.seed;
+  const analysis::AuditResult r = analysis::runAudit(*ref, *other, ao);
+  if (o.json)
+    std::cout << analysis::auditJson(r).dump(2) << "\n";
+  else
+    std::cout << analysis::formatAuditTable(r);
+  return 0;
+}
+
+}  // namespace railcar::app
