@@ -8,6 +8,7 @@ critical_speed_search_mph: none
 duration_s: 10
 freight_location: roof
 spectrum_start_s: 2
+report_figures: false                 # draw this case's figures into docs/validation.md
 quantities:
   freight_lateral_pp:
     metric: summary:/freight_lateral_pp_g

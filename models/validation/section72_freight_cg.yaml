@@ -9,6 +9,7 @@ critical_speed_search_mph: none
 duration_s: 10
 freight_location: cg
 spectrum_start_s: 2
+report_figures: false                 # draw this case's figures into docs/validation.md
 quantities:
   freight_vertical_pp:
     metric: summary:/freight_vertical_pp_g

@@ -10,6 +10,7 @@ critical_speed_search_mph: "14:22:0.5"
 duration_s: 15
 freight_location: roof
 spectrum_start_s: 5
+report_figures: true                 # draw this case's figures into docs/validation.md
 quantities:
   critical_speed:
     metric: sweep:critical_speed_mph

@@ -9,6 +9,7 @@ critical_speed_search_mph: none
 duration_s: 3
 freight_location: cg
 spectrum_start_s: 0
+report_figures: true                 # draw this case's figures into docs/validation.md
 quantities:
   max_centerplate_front:
     metric: summary:/max_centerplate_front_lb

@@ -157,9 +157,14 @@ SweepResult runSweep(const VehicleParameters& vehicle, const Scenario& scenario,
   res.duration_s = scenarios.front().duration_s;
   res.jobs = jobs;
   res.rows = std::move(rows);
+  // the critical speed: of the largest roll (rocking, half-staggered joints), or, when the
+  // joints are in phase and the car does not roll (bounce), of the largest center-plate load
+  const bool bounce = scenario.track.stagger == JointStagger::InPhase;
+  res.critical_metric = bounce ? "max_centerplate_lb" : "max_roll_pp_deg";
+  auto metric = [&](const SweepRow& r) { return bounce ? r.max_centerplate_lb : r.max_roll_pp_deg; };
   std::size_t best = 0;
   for (std::size_t i = 1; i < n; ++i)
-    if (res.rows[i].max_roll_pp_deg > res.rows[best].max_roll_pp_deg) best = i;
+    if (metric(res.rows[i]) > metric(res.rows[best])) best = i;
   res.critical_speed_mph = res.rows[best].speed_mph;
   res.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return res;
@@ -197,6 +202,7 @@ const std::vector<Column>& columns() {
 nlohmann::json sweepJson(const SweepResult& r) {
   nlohmann::json j;
   j["critical_speed_mph"] = r.critical_speed_mph;
+  j["critical_metric"] = r.critical_metric;
   j["scenario"] = r.scenario;
   j["engine"] = r.engine;
   j["duration_s"] = r.duration_s;
@@ -241,7 +247,7 @@ std::string formatSweepTable(const SweepResult& r) {
       << std::setprecision(3) << std::setw(10) << row.freight_lateral_pp_g << std::setw(10)
       << row.freight_vertical_pp_g << (row.speed_mph == r.critical_speed_mph ? "  <- critical" : "") << "\n";
   }
-  s << std::defaultfloat << "critical speed (maximum roll peak to peak): " << r.critical_speed_mph << " mph\n";
+  s << std::defaultfloat << "critical speed (maximum of " << r.critical_metric << "): " << r.critical_speed_mph << " mph\n";
   return s.str();
 }
 

@@ -59,7 +59,8 @@ struct SweepResult {
   double duration_s = 0.0;
   int jobs = 0;                             // threads actually used
   std::vector<SweepRow> rows;               // in the order of the speeds
-  double critical_speed_mph = 0.0;          // speed of the maximum max_roll_pp_deg (first if tied)
+  double critical_speed_mph = 0.0;          // speed of the maximum of critical_metric (first if tied)
+  std::string critical_metric;              // max_roll_pp_deg (rocking) or max_centerplate_lb (bounce)
   double wall_time_s = 0.0;
 };
 

@@ -116,7 +116,7 @@ AnalysisCommands::AnalysisCommands(CLI::App& app) : s_(std::make_unique<State>()
   // ------------------------------------------------------------ sweep
   s.sweep = app.add_subcommand(
       "sweep", "run a scenario at a list of speeds in parallel; write DIR/sweep.csv and DIR/sweep.json with the "
-               "critical speed (maximum roll peak to peak)");
+               "critical speed (maximum roll peak to peak; maximum center-plate load for bounce)");
   addModelOptions(s.sweep, s.sw.model, ModelOptionSet{/*speed=*/false, /*duration=*/true, /*damping=*/true});
   s.sweep->add_option("--speeds", s.sw.speeds, "speeds LO:HI:STEP, mph (e.g. 10:30:0.5; at most 1000 runs)")
       ->required();

@@ -10,9 +10,9 @@ namespace railcar::app {
 
 struct ValidateOptions {
   std::string vehicle;                 // empty: models/boxcar70.yaml
-  std::string engine = "closedform";
+  std::string engines = "closedform,simbody";   // comma-separated
   std::string cases;                   // empty: models/validation
-  std::string report;                  // empty: no report; else DIR/validation.md + DIR/validation.json
+  std::string report;                  // empty: no report; else DIR/validation.md, .json, figures
   bool json = false;
   int jobs = 0;
 };

@@ -10,6 +10,7 @@
 #include "analysis/Sweep.h"
 #include "core/Error.h"
 #include "core/YamlReader.h"
+#include "output/CsvWriter.h"
 #include "output/Summary.h"
 #include "scenario/ScenarioLoader.h"
 
@@ -64,6 +65,7 @@ Case loadCase(const std::string& path) {
   c.duration_s = doc.positive("duration_s", "s");
   c.freight_location = doc.string("freight_location");
   c.spectrum_start_s = doc.nonNegative("spectrum_start_s", "s");
+  c.report_figures = doc.choice<bool>("report_figures", {{"true", true}, {"false", false}});
   for (auto& [name, q] : doc.entries("quantities")) {
     Quantity x;
     x.name = name;
@@ -111,7 +113,8 @@ std::vector<Case> loadCases(const std::string& directory) {
 }
 
 Report run(const std::vector<Case>& cases, const VehicleParameters& vehicle, const std::string& engine,
-           const IntegratorOptions& integrator, int jobs, const Progress& progress) {
+           const IntegratorOptions& integrator, int jobs, const Progress& progress,
+           const std::string& artifacts) {
   Report report;
   report.engine = engine;
   for (const Case& c : cases) {
@@ -127,7 +130,13 @@ Report run(const std::vector<Case>& cases, const VehicleParameters& vehicle, con
       so.integrator = integrator;
       so.jobs = jobs;
       const auto speeds = analysis::parseSpeeds(c.critical_speed_search_mph, "critical_speed_search_mph");
-      critical = analysis::runSweep(vehicle, scenario, speeds, so).critical_speed_mph;
+      const analysis::SweepResult sweep = analysis::runSweep(vehicle, scenario, speeds, so);
+      critical = sweep.critical_speed_mph;
+      if (!artifacts.empty()) {
+        std::filesystem::create_directories(artifacts + "/" + c.name + "-" + engine);
+        writeTextFileAtomically(artifacts + "/" + c.name + "-" + engine + "/sweep.json",
+                                analysis::sweepJson(sweep).dump(2) + "\n");
+      }
     }
     const double speed = c.speed_mph ? *c.speed_mph : *critical;
     applyScenarioOverrides(scenario, speed, std::nullopt, "", vehicle);
@@ -135,6 +144,16 @@ Report run(const std::vector<Case>& cases, const VehicleParameters& vehicle, con
     auto e = makeEngine(engine, vehicle, scenario);
     const RunResult r = simulate(*e, scenario, integrator);
     const nlohmann::json summary = computeSummary(r.series);
+    if (!artifacts.empty()) {
+      const std::string dir = artifacts + "/" + c.name + "-" + engine;
+      std::filesystem::create_directories(dir);
+      nlohmann::json doc = summary;
+      doc["run"] = {{"engine", engine}, {"scenario", scenario.name}, {"speed_mph", speed},
+                    {"duration_s", scenario.duration_s}, {"freight_location", scenario.freight.name},
+                    {"damping", vehicle.damping.model == DampingModel::Coulomb ? "coulomb" : "viscous"}};
+      writeTimeSeriesCsv(r.series, dir + "/timeseries.csv");
+      writeTextFileAtomically(dir + "/summary.json", doc.dump(2) + "\n");
+    }
     for (const Quantity& q : c.quantities) {
       QuantityResult res;
       res.case_name = c.name;
@@ -218,20 +237,27 @@ std::string formatReportTable(const Report& report) {
   return out.str();
 }
 
-std::string reportMarkdown(const Report& report, const std::vector<Case>& cases) {
+std::string reportMarkdown(const std::vector<Report>& reports, const std::vector<Case>& cases,
+                           const std::vector<std::pair<std::string, std::string>>& figures) {
   std::ostringstream out;
-  int n_pass = 0, n_fail = 0, n_unexpected = 0;
-  for (const auto& r : report.results) {
-    (r.within_band ? n_pass : n_fail)++;
-    if (!r.as_expected()) ++n_unexpected;
-  }
+  std::string engines;
+  for (const auto& rep : reports) engines += (engines.empty() ? "`" : ", `") + rep.engine + "`";
   out << "# Validation against the paper's published results\n\n"
       << "<!-- Written by `railcar validate --report docs/`; do not edit by hand: change the case files in\n"
       << "     models/validation/ or the model, and run the command again. -->\n\n"
-      << "Engine `" << report.engine << "`, default vehicle (`models/boxcar70.yaml`), default integrator. "
-      << "Reproduce with `./build/railcar validate --report docs/` (about 10 s).\n\n"
-      << "**" << n_pass << " of " << report.results.size() << " quantities fall within their bands, " << n_fail
-      << " outside; " << n_unexpected << " verdicts differ from the expectation recorded in the case files.**\n\n"
+      << "Engines " << engines << ", default vehicle (`models/boxcar70.yaml`), default integrator. "
+      << "Reproduce with `./build/railcar validate --report docs/` (about a minute).\n\n";
+  for (const auto& rep : reports) {
+    int n_pass = 0, n_unexpected = 0;
+    for (const auto& r : rep.results) {
+      if (r.within_band) ++n_pass;
+      if (!r.as_expected()) ++n_unexpected;
+    }
+    out << "* **" << rep.engine << ": " << n_pass << " of " << rep.results.size()
+        << " quantities within their bands; " << n_unexpected
+        << " verdicts differ from the expectation recorded in the case files.**\n";
+  }
+  out << "\n"
       << "## Method\n\n"
       << "* The cases are data: `models/validation/*.yaml` (schema `railcar-validation-1`), one file per paper "
          "case, each quantity with the paper's value and where the paper gives it, a band, an expected verdict "
@@ -273,31 +299,38 @@ std::string reportMarkdown(const Report& report, const std::vector<Case>& cases)
     out << "Case `" << c.name << "` (`" << std::filesystem::path(c.source_file).filename().string()
         << "`), scenario `" << c.scenario << "`, freight `" << c.freight_location << "`, " << fmt(c.duration_s)
         << " s";
-    for (const auto& r : report.results)
-      if (r.case_name == c.name) {
-        out << ", run at " << fmt(r.speed_mph) << " mph" << (c.speed_mph ? "" : " (the critical speed found by the sweep)");
-        break;
-      }
-    out << ", engine `" << report.engine << "`.\n\n";
-    out << "| quantity | paper | railcar | difference | band | verdict | expected | why this band |\n";
-    out << "|---|---|---|---|---|---|---|---|\n";
-    for (const auto& r : report.results) {
-      if (r.case_name != c.name) continue;
-      const auto& q = r.quantity;
+    for (const auto& rep : reports)
+      for (const auto& r : rep.results)
+        if (r.case_name == c.name) {
+          out << "; " << rep.engine << " at " << fmt(r.speed_mph) << " mph";
+          break;
+        }
+    out << (c.speed_mph ? "" : " (the critical speeds found by the sweeps)") << ".\n\n";
+    out << "| quantity | paper |";
+    for (const auto& rep : reports) out << " " << rep.engine << " |";
+    out << " band | expected | why this band |\n|---|---|";
+    for (std::size_t k = 0; k < reports.size(); ++k) out << "---|";
+    out << "---|---|---|\n";
+    for (std::size_t qi = 0; qi < c.quantities.size(); ++qi) {
+      const Quantity& q = c.quantities[qi];
       const double allowed = q.band_kind == BandKind::Relative ? q.band * std::fabs(q.paper) : q.band;
-      std::string diff = "-";
-      if (r.value) {
-        diff = fmt(*r.value - q.paper);
-        if (q.paper != 0.0) diff += " (" + fmt(100.0 * (*r.value - q.paper) / std::fabs(q.paper)) + "%)";
-      }
-      out << "| " << q.name << " (" << q.paper_source << ") | " << fmt(q.paper) << " | "
-          << (r.value ? fmt(*r.value) : std::string("none")) << " | " << diff << " | "
-          << (q.band_kind == BandKind::Relative ? "+-" + fmt(100 * q.band) + "%" : "+-" + fmt(q.band)) << " ["
-          << fmt(q.paper - allowed) << ", " << fmt(q.paper + allowed) << "] | "
-          << (r.within_band ? "pass" : "**fail**") << " | " << (q.expected == Expectation::Pass ? "pass" : "fail")
-          << " | " << q.reason << " |\n";
+      out << "| " << q.name << " (" << q.paper_source << ") | " << fmt(q.paper) << " |";
+      for (const auto& rep : reports)
+        for (const auto& r : rep.results) {
+          if (r.case_name != c.name || r.quantity.name != q.name) continue;
+          std::string cell = r.value ? fmt(*r.value) : std::string("none");
+          if (r.value && q.paper != 0.0) cell += " (" + fmt(100.0 * (*r.value - q.paper) / std::fabs(q.paper)) + "%)";
+          out << " " << cell << (r.within_band ? " pass" : " **fail**") << " |";
+        }
+      out << " " << (q.band_kind == BandKind::Relative ? "+-" + fmt(100 * q.band) + "%" : "+-" + fmt(q.band))
+          << " [" << fmt(q.paper - allowed) << ", " << fmt(q.paper + allowed) << "] | "
+          << (q.expected == Expectation::Pass ? "pass" : "fail") << " | " << q.reason << " |\n";
     }
     out << "\n";
+  }
+  if (!figures.empty()) {
+    out << "## Figures\n\n";
+    for (const auto& [path, caption] : figures) out << "![" << caption << "](" << path << ")\n\n*" << caption << "*\n\n";
   }
   return out.str();
 }

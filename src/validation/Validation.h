@@ -44,6 +44,7 @@ struct Case {
   double duration_s = 0.0;
   std::string freight_location;              // cg | roof | front_floor
   double spectrum_start_s = 0.0;             // spectra use t >= this (steady state)
+  bool report_figures = false;               // draw its figures into the report
   std::vector<Quantity> quantities;
 };
 
@@ -70,13 +71,19 @@ struct Report {
 
 using Progress = std::function<void(const std::string& what)>;
 
-/// Runs every case on `engine` (sweeps in parallel on `jobs` threads).
+/// Runs every case on `engine` (sweeps in parallel on `jobs` threads). With a non-empty
+/// `artifacts` directory, each case's run is also written to ARTIFACTS/CASE-ENGINE/
+/// (timeseries.csv, summary.json, and sweep.json when the case runs a sweep).
 Report run(const std::vector<Case>& cases, const VehicleParameters& vehicle, const std::string& engine,
-           const IntegratorOptions& integrator, int jobs, const Progress& progress = {});
+           const IntegratorOptions& integrator, int jobs, const Progress& progress = {},
+           const std::string& artifacts = "");
 
 nlohmann::json reportJson(const Report& report);
 std::string formatReportTable(const Report& report);
-/// The whole of docs/validation.md: method, bands, results (one table per case).
-std::string reportMarkdown(const Report& report, const std::vector<Case>& cases);
+/// The whole of docs/validation.md for one or more engines: method, bands, results (one
+/// table per case, one column per engine), and the figures listed in `figures` (paths
+/// relative to the report, with a caption each).
+std::string reportMarkdown(const std::vector<Report>& reports, const std::vector<Case>& cases,
+                           const std::vector<std::pair<std::string, std::string>>& figures = {});
 
 }  // namespace railcar::validation

@@ -23,6 +23,7 @@ critical_speed_search_mph: none
 duration_s: 0.2
 freight_location: cg
 spectrum_start_s: 0
+report_figures: false
 quantities:
   static_plate_load:
     metric: summary:/max_roll_pp_deg
