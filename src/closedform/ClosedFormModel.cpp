@@ -116,22 +116,31 @@ void ClosedFormModel::setForceGroupEnabled(const std::string& group, bool enable
     bool spring;
     bool damper;
   };
-  std::vector<Part> parts;
-  if (group == "center_plates") parts = {{"cp_", true, true}};
-  else if (group == "side_bearings") parts = {{"sb_", true, true}};
-  else if (group == "spring_groups") parts = {{"susp_", true, false}, {"bottom_", true, true}};
-  else if (group == "wedges") parts = {{"susp_", false, true}, {"lat_", false, true}};
-  else if (group == "lateral_springs") parts = {{"lat_", true, false}};
-  else if (group == "gibs") parts = {{"gib_", true, true}};
-  else if (group == "track_vertical") parts = {{"track_", true, true}};
-  else if (group == "track_lateral") parts = {{"tracklat_", true, true}};
-  else if (group == "yaw_pitch_springs") parts = {{"yaw_", true, true}, {"pitch_", true, true}};
-  else if (group == "freight_cushion") parts = {{"freight_", true, true}};
-  else if (group == "coupler") parts = {{"coupler", true, true}};
-  else throw Error("closedform: unknown force group '" + group + "'");
+  struct Group {
+    const char* name;
+    std::array<Part, 2> parts;   // unused slots have an empty prefix
+  };
+  static const Group kGroups[] = {
+      {"center_plates", {{{"cp_", true, true}, {"", false, false}}}},
+      {"side_bearings", {{{"sb_", true, true}, {"", false, false}}}},
+      {"spring_groups", {{{"susp_", true, false}, {"bottom_", true, true}}}},
+      {"wedges", {{{"susp_", false, true}, {"lat_", false, true}}}},
+      {"lateral_springs", {{{"lat_", true, false}, {"", false, false}}}},
+      {"gibs", {{{"gib_", true, true}, {"", false, false}}}},
+      {"track_vertical", {{{"track_", true, true}, {"", false, false}}}},
+      {"track_lateral", {{{"tracklat_", true, true}, {"", false, false}}}},
+      {"yaw_pitch_springs", {{{"yaw_", true, true}, {"pitch_", true, true}}}},
+      {"freight_cushion", {{{"freight_", true, true}, {"", false, false}}}},
+      {"coupler", {{{"coupler", true, true}, {"", false, false}}}},
+  };
+  const Group* found = nullptr;
+  for (const Group& g : kGroups)
+    if (group == g.name) found = &g;
+  if (!found) throw Error("closedform: unknown force group '" + group + "'");
+  const auto& parts = found->parts;
   for (int k = 0; k < kNE; ++k)
     for (const Part& p : parts)
-      if (elements_[k].name.rfind(p.prefix, 0) == 0) {
+      if (p.prefix[0] != '\0' && elements_[k].name.rfind(p.prefix, 0) == 0) {
         if (p.spring) spring_on_[k] = enabled;
         if (p.damper) damper_on_[k] = enabled;
       }
