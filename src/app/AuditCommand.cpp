@@ -12,14 +12,9 @@
 namespace railcar::app {
 
 std::pair<std::string, std::string> parseEnginePair(const std::string& text) {
-  const auto comma = text.find(',');
-  const std::string a = text.substr(0, comma);
-  const std::string b = comma == std::string::npos ? "" : text.substr(comma + 1);
-  const auto& known = engineNames();
-  for (const std::string& e : {a, b})
-    if (std::find(known.begin(), known.end(), e) == known.end())
-      throw Error("--engines: expected REFERENCE,OTHER from closedform, simbody; got '" + text + "'");
-  return {a, b};
+  const std::vector<std::string> engines = parseEngineList(text);
+  if (engines.size() != 2) throw Error("--engines: expected REFERENCE,OTHER (two engines), got '" + text + "'");
+  return {engines[0], engines[1]};
 }
 
 CLI::App* addAuditCommand(CLI::App& app, AuditOptions& o) {

@@ -2,10 +2,12 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include <CLI/CLI.hpp>
 
+#include "core/Error.h"
 #include "model/VehicleLoader.h"
 #include "scenario/ScenarioLoader.h"
 
@@ -43,6 +45,22 @@ Loaded loadModel(const ModelOptions& o) {
 }
 
 const char* dampingName(DampingModel m) { return m == DampingModel::Coulomb ? "coulomb" : "viscous"; }
+
+std::vector<std::string> parseEngineList(const std::string& text) {
+  std::vector<std::string> out;
+  const auto& known = engineNames();
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    const std::string e = text.substr(start, comma - start);
+    if (std::find(known.begin(), known.end(), e) == known.end() || std::find(out.begin(), out.end(), e) != out.end())
+      throw Error("--engines: expected distinct engines from closedform, simbody, separated by commas; got '" +
+                  text + "'");
+    out.push_back(e);
+    start = comma + 1;
+  }
+  return out;
+}
 
 void addIntegratorOptions(CLI::App* cmd, IntegratorChoice& c) {
   cmd->add_option("--integrator", c.method,

@@ -4,6 +4,7 @@
 // terminal progress bar. One definition, so every command spells them alike.
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "model/VehicleParameters.h"
 #include "scenario/Scenario.h"
@@ -45,6 +46,9 @@ struct Loaded {
 Loaded loadModel(const ModelOptions& o);
 
 const char* dampingName(DampingModel m);
+
+/// "A,B,..." -> distinct names of engineNames(); throws railcar::Error naming --engines.
+std::vector<std::string> parseEngineList(const std::string& text);
 
 struct IntegratorChoice {
   std::string method = "dopri5";

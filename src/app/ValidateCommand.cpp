@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/CommonOptions.h"
 #include "app/Plotting.h"
 #include "core/Error.h"
 #include "model/VehicleLoader.h"
@@ -19,21 +20,6 @@
 namespace railcar::app {
 
 namespace {
-
-std::vector<std::string> parseEngineList(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream s(text);
-  std::string e;
-  const auto& known = engineNames();
-  while (std::getline(s, e, ','))
-    if (std::find(known.begin(), known.end(), e) == known.end() ||
-        std::find(out.begin(), out.end(), e) != out.end())
-      throw Error("--engines: expected a list of distinct engines from closedform, simbody; got '" + text + "'");
-    else
-      out.push_back(e);
-  if (out.empty()) throw Error("--engines: expected at least one engine, got '" + text + "'");
-  return out;
-}
 
 /// Figures of the report: for each case with a sweep, its sweep per engine; for each case,
 /// the overview of its run per engine. Drawn by tools/plot.py from the artifacts, copied to

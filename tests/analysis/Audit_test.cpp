@@ -61,7 +61,7 @@ TEST(Audit, CommandPrintsTheContractKeys) {
   for (const char* key : {"dof", "rel_diff", "top_elements"}) EXPECT_TRUE(j["per_dof"][0].contains(key)) << key;
   const auto bad = railcar::test::runRailcar("audit --engines closedform");
   EXPECT_NE(bad.exit_code, 0);
-  EXPECT_EQ(bad.err, "railcar: error: --engines: expected REFERENCE,OTHER from closedform, simbody; got 'closedform'\n");
+  EXPECT_EQ(bad.err, "railcar: error: --engines: expected REFERENCE,OTHER (two engines), got 'closedform'\n");
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include "model/VehicleLoader.h"
 #include "scenario/ScenarioLoader.h"
 #include "sim/Simulation.h"
+#include "support/EnergyBalance.h"
 #include "support/ShippedModels.h"
 #include "solver/Integrators.h"
 
@@ -171,11 +172,7 @@ TEST(ClosedFormSymmetry, BounceOnSymmetricCarGivesNoRollYawOrLateralMotion) {
 
 // ------------------------------------------------------------------ energy
 
-double maxAbs(const std::vector<double>& x) {
-  double m = 0.0;
-  for (double v : x) m = std::max(m, std::fabs(v));
-  return m;
-}
+using test_support::maxAbs;
 
 /// Undamped, clearances open, no inputs, started from a perturbed equilibrium:
 /// E + V is constant.
@@ -232,14 +229,8 @@ TEST(ClosedFormEnergy, StoredPlusDissipatedBalancesInputWorkInRocking) {
     io.relative_tolerance = 1e-9;
     io.absolute_tolerance = 1e-11;
     const RunResult r = simulate(m, f.scenario, io);
-    const auto& E = r.series.column("energy_kinetic_in_lb");
-    const auto& V = r.series.column("energy_potential_in_lb");
-    const auto& D = r.series.column("energy_dissipated_in_lb");
-    const auto& W = r.series.column("energy_input_work_in_lb");
-    double worst = 0.0;
-    for (std::size_t i = 0; i < E.size(); ++i)
-      worst = std::max(worst, std::fabs(E[i] + V[i] + D[i] - W[i] - (E[0] + V[0])));
-    const double scale = maxAbs(D);
+    const auto balance = test_support::energyBalance(r.series);
+    const double worst = balance.worst_imbalance_in_lb, scale = balance.dissipated_in_lb;
     ASSERT_GT(scale, 1e4) << damping;   // a lot is dissipated: the balance is not trivial
     // The imbalance is the integration error of the energy states. The regularized
     // Coulomb law (slope F0/v_eps = 25,000 lb s/in) is stiff, so its run carries a few

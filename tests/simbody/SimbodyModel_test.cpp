@@ -15,6 +15,7 @@
 #include "output/Channels.h"
 #include "sim/Simulation.h"
 #include "solver/Integrators.h"
+#include "support/EnergyBalance.h"
 #include "support/ShippedModels.h"
 
 namespace railcar::simbody {
@@ -28,11 +29,7 @@ enum Q : int {
 using Fixture = railcar::test_support::ShippedCase;
 Fixture load(const std::string& name) { return railcar::test_support::loadShipped(name); }
 
-double maxAbs(const std::vector<double>& x) {
-  double m = 0.0;
-  for (double v : x) m = std::max(m, std::fabs(v));
-  return m;
-}
+using test_support::maxAbs;
 double peakToPeak(const std::vector<double>& x, std::size_t from = 0) {
   const auto [lo, hi] = std::minmax_element(x.begin() + from, x.end());
   return *hi - *lo;
@@ -202,17 +199,11 @@ TEST(SimbodyEnergy, StoredPlusDissipatedBalancesInputWork) {
   io.relative_tolerance = 1e-10;
   io.absolute_tolerance = 1e-12;
   const RunResult r = simulate(m, f.scenario, io);
-  const auto& E = r.series.column("energy_kinetic_in_lb");
-  const auto& V = r.series.column("energy_potential_in_lb");
-  const auto& D = r.series.column("energy_dissipated_in_lb");
-  const auto& W = r.series.column("energy_input_work_in_lb");
-  double worst = 0.0;
-  for (std::size_t i = 0; i < E.size(); ++i)
-    worst = std::max(worst, std::fabs(E[i] + V[i] + D[i] - W[i] - (E[0] + V[0])));
-  const double scale = maxAbs(D);
+  const auto balance = test_support::energyBalance(r.series);
+  const double worst = balance.worst_imbalance_in_lb, scale = balance.dissipated_in_lb;
   ASSERT_GT(scale, 1e3);
   EXPECT_LT(worst, 1e-6 * scale) << "imbalance " << worst << " of dissipated " << scale;
-  EXPECT_GT(maxAbs(W), 1e3);   // the rails did work
+  EXPECT_GT(balance.input_work_in_lb, 1e3);   // the rails did work
   double engaged = 0.0;        // and clearances engaged (the switched springs are in the balance)
   for (const char* s : {"sidebearing_front_left_closed", "sidebearing_front_right_closed",
                         "gib_front_left_closed", "gib_front_right_closed"})
@@ -231,14 +222,8 @@ TEST(SimbodyEnergy, BalanceHoldsWithCoulombWedges) {
   io.relative_tolerance = 1e-9;
   io.absolute_tolerance = 1e-11;
   const RunResult r = simulate(m, f.scenario, io);
-  const auto& E = r.series.column("energy_kinetic_in_lb");
-  const auto& V = r.series.column("energy_potential_in_lb");
-  const auto& D = r.series.column("energy_dissipated_in_lb");
-  const auto& W = r.series.column("energy_input_work_in_lb");
-  double worst = 0.0;
-  for (std::size_t i = 0; i < E.size(); ++i)
-    worst = std::max(worst, std::fabs(E[i] + V[i] + D[i] - W[i] - (E[0] + V[0])));
-  const double scale = maxAbs(D);
+  const auto balance = test_support::energyBalance(r.series);
+  const double worst = balance.worst_imbalance_in_lb, scale = balance.dissipated_in_lb;
   ASSERT_GT(scale, 1e3);
   EXPECT_LT(worst, 2e-5 * scale) << "imbalance " << worst << " of dissipated " << scale;
 }
