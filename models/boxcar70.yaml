@@ -22,6 +22,14 @@ carbody:
   yaw_inertia_lb_in_s2: 16416000      # C-4 I_z1 (vertical axis); listing 000162
   cg_above_centerplate_in: 72.5       # C-4 R1; listing 000174 R1=72.5
   cg_above_rail_in: 98.5              # C-4 "loaded car body center of gravity height above rail"
+  model: rigid                        # rigid (the paper's) | torsional-two-mass | beam: docs/flexible.md (simbody engine only)
+  flexibility:                        # used by torsional-two-mass and beam; every number derived in docs/flexible.md
+    mass_length_in: 606               # L, uniform mass: 50 ft 6 in inside length; sqrt(12 I_x1/m) = 612 in (docs/flexible.md)
+    torsional_rigidity_lb_in2: 1.89e12        # GJ: Bredt closed-section estimate, an upper bound (docs/flexible.md)
+    vertical_bending: flexible        # flexible (bending joints too) | rigid (torsion joints only)
+    vertical_bending_rigidity_lb_in2: 5.8e12  # EI: side walls as girder webs with roof and underframe chords (docs/flexible.md)
+    damping_ratio: 0.02               # of the first free-body torsion and bending modes: assumption (docs/flexible.md)
+    segments: 4                       # N of the beam model
 
 bolster:
   weight_lb: 1150                     # C-4 W2, W3; listing 000248
@@ -64,12 +72,22 @@ suspension:
   pitch_stiffness_in_lb_per_rad: 4200000  # KP24=KP35: C-4; listing 000238-000239
 
 damping:                              # friction wedges (C-1, section 3.3.2)
-  model: viscous                      # viscous (C-1 equivalent viscous) | coulomb (SGNFUN); --damping overrides
-  wedge_friction_force_lb: 2546       # F per damper: C-1 F = 1655/0.65
+  model: viscous                      # viscous (C-1 equivalent viscous) | coulomb (SGNFUN) | friction_wedge (docs/damping.md); --damping overrides
+  truck_type: constant_damped         # constant_damped (control springs; C-1 "F can be modeled as a constant") | variable_damped (wedges on load springs) [docs/damping.md D2]; --truck-type overrides
+  wedge_friction_force_lb: 2546       # F per damper: C-1 "F = 1655/.65 lb = 2546 lb"; c1_free_body computes it from the keys below (2546.13) [docs/damping.md D9]
+  wedge_angle_deg: 35                 # theta: C-1 "theta = 35 deg"
+  slope_friction_coefficient: 0.5     # mu1 (shoe on the bolster slope): C-1
+  column_friction_coefficient: 0.37   # mu2 (shoe on the column wear plate): C-1
+  wedge_spring_force_lb: 3220         # P on one shoe: C-1 "P = 3220 lb"
+  wedge_spring_deflection_in: 2.29    # deflection at which P acts: C-1 "static deflection on suspension group" [docs/damping.md D3]
+  upstroke_energy_fraction: 0.65      # section 2.7, C-1: "the upward damping stroke dissipates 65% of the total energy"
   equivalent_amplitude_in: 3.0        # A: C-1, 1/2(3.6875 + 2.29)
   equivalent_frequency_hz: rail_joint_passing   # f in C = 4F/(pi*2*pi*f*A) = 172/f [choice 11]: V/RL of the run, or a number in Hz
   lateral_to_vertical_ratio: 1.0      # lateral dampers C13L..C20L equal the vertical ones [choice 12]
   coulomb_regularization_velocity_in_per_s: 0.1   # v_eps in F*tanh(v/v_eps) [choice 13]
+  stick_slip_stiffness_lb_per_in: 100000   # k_b of the stick-slip wedge (Simbody): numerical, pre-slip 0.038 in at 3770 lb [docs/damping.md D5]
+  stick_slip_damping_lb_s_per_in: 200      # c_b: damps the stuck bolster on k_b [docs/damping.md D5]
+  stick_slip_breakaway_fraction: 0.95      # purely elastic below 0.95 of the limit [docs/damping.md D5]
 
 track:
   vertical_stiffness_lb_per_in: 105000   # K21..K28 per wheel: C-4; listing 000220

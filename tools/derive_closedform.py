@@ -64,7 +64,8 @@ P_NAMES = ["m1", "m2", "m3", "m4", "m5", "m6",
            "r1", "r2", "r3", "r4", "r5", "d1", "d2", "d3", "d4", "d5",
            "e", "g1", "h2", "h3", "H", "Dax", "R", "GAP", "GIB", "TL",
            "fx", "fy", "fz",          # freight attachment offset on the car body (x, y, z)
-           "XM", "XN", "XL"]          # T5000 output points
+           "XM", "XN", "XL",          # T5000 output points
+           "hc"]                      # car-body CG above the rail top (corrected variant only)
 P = {n: sp.Symbol(n, real=True) for n in P_NAMES}
 globals().update(P)
 
@@ -218,27 +219,225 @@ POINTS = [
 ]
 
 
+# ================================================================ corrected variant
+# The Simbody engine (src/simbody/, docs/simbody.md) measures every element on exact point
+# kinematics. The corrected variant adds to each paper deflection g_e the difference
+# between the exact deflection and the paper's, expanded to second order in the rotation
+# angles with the translations kept exact (T2 below), and does the same for the bolster's
+# CG in the kinetic energy. Second order in the angles is what a preload times a
+# deflection needs to give first-order forces (the "geometric stiffness"), and keeping the
+# translations exact makes the expansion hold about any static equilibrium with zero
+# angles (the loaded car's equilibrium on level track), so the linearized equations of
+# the corrected variant and of Simbody agree there (docs/crosscheck.md).
+ANGLES = [psi1, phi1, alpha1, psi2, phi2, alpha2, psi3, phi3, alpha3,
+          psi4, phi4, alpha4, psi5, phi5, alpha5]
+eps = sp.Symbol("eps", real=True)
+
+
+def T2(expr):
+    """Second-order Taylor polynomial in the rotation angles (translations exact)."""
+    f = expr.subs({a: eps * a for a in ANGLES}, simultaneous=True)
+    d1_ = sp.diff(f, eps)
+    d2_ = sp.diff(d1_, eps)
+    return sp.expand(f.subs(eps, 0) + d1_.subs(eps, 0) + d2_.subs(eps, 0) / 2)
+
+
+def Rx(a):
+    return sp.Matrix([[1, 0, 0], [0, C(a), -S(a)], [0, S(a), C(a)]])
+
+
+def Ry(a):
+    return sp.Matrix([[C(a), 0, S(a)], [0, 1, 0], [-S(a), 0, C(a)]])
+
+
+def Rz(a):
+    return sp.Matrix([[C(a), -S(a), 0], [S(a), C(a), 0], [0, 0, 1]])
+
+
+def sim(x, y, z):
+    """Paper vector (x left, y forward, z up) -> Simbody's (X = -x), src/simbody/Frames.h."""
+    return sp.Matrix([-x, y, z])
+
+
+def body_xyz(psi, phi, alpha):
+    """Bolster and truck orientation: Simbody Gimbal, body-fixed X-Y-Z of (phi, -psi, -alpha)."""
+    return Rx(phi) * Ry(-psi) * Rz(-alpha)
+
+
+# Car body: CG at (x1, y1, z1) from its free position hc above the rail; orientation
+# body-fixed Z-Y-X (yaw, roll, pitch) = Rz(-alpha1) Ry(-psi1) Rx(phi1). The bolsters hang
+# from the frame A = Rz(-alpha1) Ry(-psi1) (yaw and roll only), whose origin is the CG slid
+# back along A's longitudinal axis to Y = 0 (SimbodyModel.cpp, docs/simbody.md).
+R_A = Rz(-alpha1) * Ry(-psi1)
+R_C = R_A * Rx(phi1)
+CG_C = sp.Matrix([-x1, y1, hc + z1])
+_ey = R_A * sp.Matrix([0, 1, 0])
+A0 = CG_C - (y1 / _ey[1]) * _ey
+_eA = R_A * sp.Matrix([0, 0, 1])
+
+
+def bolster_body(i):
+    """(rotation, CG) of bolster i: its center-plate point slides along A's vertical through
+    the car's plate point; its CG height is the coordinate z2 (z3) exactly."""
+    dd = d1 if i == 0 else -d1
+    zb, psi, phi, alpha = (z2, psi2, phi2, alpha2) if i == 0 else (z3, psi3, phi3, alpha3)
+    rb = r2 if i == 0 else r3
+    R_B = body_xyz(psi, phi, alpha)
+    P1 = A0 + R_A * sp.Matrix([0, dd, -r1])
+    c = R_B * sp.Matrix([0, 0, rb])
+    s = (hc - r1 - rb + zb - P1[2] + c[2]) / _eA[2]   # free bolster CG height hc - r1 - rb
+    return R_B, P1 + s * _eA - c
+
+
+def truck_body(i):
+    dd = d1 if i == 0 else -d1
+    x, z, psi, phi, alpha = (x4, z4, psi4, phi4, alpha4) if i == 0 else (x5, z5, psi5, phi5, alpha5)
+    return body_xyz(psi, phi, alpha), sp.Matrix([-x, dd, R + z])
+
+
+BODIES_B = [bolster_body(0), bolster_body(1)]
+BODIES_T = [truck_body(0), truck_body(1)]
+FREIGHT_ORIGIN = sp.Matrix([0, 0, hc]) + sim(fx, fy, fz) + sim(x6, y6, z6)
+UP = sp.Matrix([0, 0, 1])
+LAT = sp.Matrix([-1, 0, 0])     # the paper's +x in Simbody's frame
+
+
+def point(body, px, py, pz):
+    R_, cg = body
+    return cg + R_ * sim(px, py, pz)
+
+
+CAR = (R_C, CG_C)
+ZERO = {v: 0 for v in q}
+
+
+def free(expr):
+    """Separation measured from the free-length configuration (every q = 0, no input)."""
+    return expr - expr.subs(ZERO).subs({v: 0 for v in u})
+
+
+def exact_deflections():
+    """Each Simbody element's deflection (src/simbody/forces/*.h), by closed-form name."""
+    g = {}
+    for i, end in enumerate(["front", "rear"]):
+        B, T = BODIES_B[i], BODIES_T[i]
+        sgn = 1 if i == 0 else -1
+        rb = r2 if i == 0 else r3
+        for side, sx in (("left", 1), ("right", -1)):
+            # center plate (CenterPlate.h): car point minus bolster point, ground vertical
+            cp = (point(CAR, sx * e, sgn * d1, -r1) - point(B, sx * e, 0, rb)).dot(UP)
+            g["cp_%s_%s" % (end, side)] = free(cp)
+            sb = (point(CAR, sx * g1, sgn * d1, -r1) - point(B, sx * g1, 0, rb)).dot(UP)
+            g["sb_%s_%s" % (end, side)] = GAP + free(sb)
+            h = h2 if i == 0 else h3
+            dB = d2 if i == 0 else d3
+            dT = d4 if i == 0 else d5
+            rT = r4 if i == 0 else r5
+            nT = T[0] * UP      # the truck's vertical (SuspensionSpringGroup.h)
+            for fa, sy in (("fwd", 1), ("aft", -1)):
+                sp_ = (point(B, sx * h, sy * dB, 0) - point(T, sx * h, sy * dT, rT)).dot(nT)
+                g["susp_%s_%s_%s" % (end, side, fa)] = free(sp_)
+            bot = (point(B, sx * h, 0, 0) - point(T, sx * h, 0, rT)).dot(nT)
+            g["bottom_%s_%s" % (end, side)] = TL + free(bot)
+            # gib (GibClearance.h): bolster plate point against the truck CG, ground lateral
+            xrel = (point(B, 0, 0, rb) - point(T, 0, 0, 0)).dot(LAT)
+            g["gib_%s_%s" % (end, side)] = GIB + (-1 if side == "left" else 1) * free(xrel)
+        for fa, sy in (("fwd", 1), ("aft", -1)):
+            # lateral springs (LateralSuspensionSpring.h): one per side frame; the closed
+            # form lumps the pair into one element on the mean deflection (stiffness 2k)
+            h = h2 if i == 0 else h3
+            dB = d2 if i == 0 else d3
+            dT = d4 if i == 0 else d5
+            rT = r4 if i == 0 else r5
+            pair = [free((point(B, sx * h, sy * dB, 0) - point(T, sx * h, sy * dT, rT)).dot(LAT))
+                    for sx in (1, -1)]
+            g["lat_%s_%s" % (end, fa)] = (pair[0] + pair[1]) / 2
+        # wheels (TrackSpring.h): contact point on the truck, ground vertical / lateral
+        for w, (pos, side) in enumerate([("lead", "left"), ("lead", "right"), ("trail", "left"), ("trail", "right")]):
+            sx = 1 if side == "left" else -1
+            sy = 1 if pos == "lead" else -1
+            c = point(T, sx * H, sy * Dax, -R)
+            Vi = u[4 * i + w]
+            Ri = u[8 + 4 * i + w]
+            g["track_%s_%s_%s" % (end, pos, side)] = free(c.dot(UP)) - Vi
+            g["tracklat_%s_%s_%s" % (end, pos, side)] = free(c.dot(LAT)) + (Ri if side == "left" else -Ri)
+        # yaw and pitch springs (BolsterTruckAngularSpring.h): body-fixed X-Y-Z angles of
+        # the bolster relative to the truck; pitch g = theta_X, yaw g = -theta_Z
+        Rr = T[0].T * B[0]
+        g["yaw_%s" % end] = -sp.atan(-Rr[0, 1] / Rr[0, 0])
+        g["pitch_%s" % end] = sp.atan(-Rr[1, 2] / Rr[2, 2])
+    # freight cushion (FreightCushion.h): freight origin against the car's attachment point
+    # along the car body's axes (lateral, longitudinal, vertical)
+    rel = FREIGHT_ORIGIN - point(CAR, fx, fy, fz)
+    for name, axis in (("freight_lateral", LAT), ("freight_longitudinal", sp.Matrix([0, 1, 0])),
+                       ("freight_vertical", UP)):
+        g[name] = free((R_C * axis).dot(rel))
+    g["coupler"] = y1 - ys
+    return g
+
+
+def corrected_elements():
+    """(name, symbol, corrected deflection, term, correction) in the paper's order."""
+    exact = exact_deflections()
+    out = []
+    for name, sym, g, term in ELEMENTS:
+        delta = sp.expand(T2(exact[name]) - T2(g))
+        out.append((name, sym, g + delta, term, delta))
+    return out
+
+
+def corrected_kinetic_energy():
+    """E with the bolster CGs where Simbody has them (T2 of the exact positions); the paper
+    puts them at the car body's center-plate points (x2, x3; no longitudinal motion).
+    The rotational terms stay the paper's: they agree with Simbody's at zero angles."""
+    extra = 0
+    corrections = []
+    for i, (m, xp) in enumerate(((m2, x2), (m3, x3))):
+        cg = BODIES_B[i][1]
+        dx = sp.expand(T2(-cg[0]) - T2(xp))
+        dy = sp.expand(T2(cg[1]) - (d1 if i == 0 else -d1))
+        corrections.append(("bolster_%s_cg_lateral" % ("front" if i == 0 else "rear"), dx))
+        corrections.append(("bolster_%s_cg_longitudinal" % ("front" if i == 0 else "rear"), dy))
+        # E_trans(corrected) - E_trans(paper) for this bolster
+        extra += (trans_ke(m, xp + dx) - trans_ke(m, xp)) + trans_ke(m, dy)
+    return E + extra, corrections
+
+
+def corrected_points():
+    pts = {}
+    for k, (px, py, pz) in enumerate([(0, XL, 0), (0, -XL, 0), (0, XL, XM), (0, -XL, XM),
+                                      (0, XL, -XN), (0, -XL, -XN)]):
+        p = point(CAR, px, py, pz)
+        pts[POINTS[k][0]] = (p.dot(UP) - hc) if k < 2 else p.dot(LAT)
+    out = []
+    for name, pos in POINTS:
+        out.append((name, pos + sp.expand(T2(pts[name]) - T2(pos))))
+    return out
+
+
 # ---------------------------------------------------------------- derivation
-def derive():
+def derive(E_, element_list, point_list):
+    """M, c of the kinetic energy E_; deflection Jacobians and input rates of the elements
+    [(name, symbol, g, term), ...]; Jacobians and convective terms of the points."""
     n = len(q)
     # E is homogeneous quadratic in qd: M = d2E/dqd2.
-    dE_dqd = [sp.diff(E, v) for v in qd]
+    dE_dqd = [sp.diff(E_, v) for v in qd]
     M = sp.Matrix(n, n, lambda i, j: sp.expand(sp.diff(dE_dqd[i], qd[j])))
     # velocity terms c = (d/dq dE/dqd) qd - dE/dq
     c = []
     for i in range(n):
-        ci = sum(sp.diff(dE_dqd[i], q[j]) * qd[j] for j in range(n)) - sp.diff(E, q[i])
+        ci = sum(sp.diff(dE_dqd[i], q[j]) * qd[j] for j in range(n)) - sp.diff(E_, q[i])
         c.append(sp.expand(ci))
     # check that E = 1/2 qd^T M qd exactly (no terms linear in qd)
     qdv = sp.Matrix(qd)
-    assert sp.simplify(sp.expand((qdv.T * M * qdv)[0] / 2) - sp.expand(E)) == 0
+    assert sp.expand((qdv.T * M * qdv)[0] / 2 - sp.expand(E_)) == 0
     elements = []
-    for name, sym, g, term in ELEMENTS:
+    for name, sym, g, term in element_list:
         J = [sp.diff(g, v) for v in q]
         gt = sum(sp.diff(g, ui) * udi for ui, udi in zip(u, ud))
         elements.append((name, sym, g, J, gt, term))
     points = []
-    for name, pos in POINTS:
+    for name, pos in point_list:
         J = [sp.diff(pos, v) for v in q]
         conv = sp.expand(sum(time_derivative(Jj) * qd[j] for j, Jj in enumerate(J)))
         points.append((name, pos, J, conv))
@@ -275,33 +474,41 @@ def unpack_params(indent="  "):
     return "\n".join(indent + "const double %s = p.%s; (void)%s;" % (n_, n_, n_) for n_ in P_NAMES)
 
 
-def generate_cpp(M, c, elements, points):
+def generate_cpp(M, c, elements, points, variant):
+    """variant "paper" (also defines the name tables) or "corrected"."""
     n = len(q)
     ne = len(elements)
     out = []
-    out.append("// GENERATED by tools/derive_closedform.py from the energies of App. A of the 1977")
-    out.append("// IIT/DOT report. Do not edit: change the generator and rerun it (a test checks")
-    out.append("// that this file is up to date).")
+    out.append("// GENERATED by tools/derive_closedform.py (%s variant). Do not edit: change the" % variant)
+    out.append("// generator and rerun it (a test checks that this file is up to date).")
+    if variant == "paper":
+        out.append("// The energies of App. A of the 1977 IIT/DOT report, as printed (errata: docs/errata.md).")
+    else:
+        out.append("// The paper's energies plus the second-order terms of the exact point kinematics of the")
+        out.append("// Simbody model (docs/crosscheck.md, docs/derived-corrections.md).")
     out.append('#include "closedform/generated/PaperEquations.h"')
     out.append("")
     out.append("#include <cmath>")
     out.append("")
     out.append("namespace railcar::closedform::generated {")
     out.append("")
-    out.append("const char* const kElementNames[kNumElements] = {")
-    for name, *_ in elements:
-        out.append('    "%s",' % name)
-    out.append("};")
-    out.append("")
-    out.append("const char* const kElementPaperSymbols[kNumElements] = {")
-    for _, sym, *_ in elements:
-        out.append('    "%s",' % sym)
-    out.append("};")
-    out.append("")
-    out.append("const char* const kPointNames[kNumPoints] = {")
-    for name, *_ in points:
-        out.append('    "%s",' % name)
-    out.append("};")
+    if variant == "paper":
+        out.append("const char* const kElementNames[kNumElements] = {")
+        for name, *_ in elements:
+            out.append('    "%s",' % name)
+        out.append("};")
+        out.append("")
+        out.append("const char* const kElementPaperSymbols[kNumElements] = {")
+        for _, sym, *_ in elements:
+            out.append('    "%s",' % sym)
+        out.append("};")
+        out.append("")
+        out.append("const char* const kPointNames[kNumPoints] = {")
+        for name, *_ in points:
+            out.append('    "%s",' % name)
+        out.append("};")
+        out.append("")
+    out.append("namespace %s {" % variant)
     out.append("")
     # mass matrix
     out.append("void massMatrix(const double* q, const PaperSymbols& p, double* M) {")
@@ -357,6 +564,12 @@ def generate_cpp(M, c, elements, points):
     out.append(emit_block(assigns))
     out.append("}")
     out.append("")
+    out.append("}  // namespace %s" % variant)
+    out.append("")
+    out.append("const Equations k%sEquations = {\"%s\", %s::massMatrix, %s::velocityTerms, %s::deflections,"
+               % (variant.capitalize(), variant, variant, variant, variant))
+    out.append("                                  %s::carbodyPoints};" % variant)
+    out.append("")
     out.append("}  // namespace railcar::closedform::generated")
     return "\n".join(out) + "\n"
 
@@ -387,17 +600,27 @@ def generate_header(elements, points):
         "extern const char* const kElementPaperSymbols[kNumElements];",
         "extern const char* const kPointNames[kNumPoints];",
         "",
-        "/// M(q) = d2E/dqd2 (n x n).",
-        "void massMatrix(const double* q, const PaperSymbols& p, double* M);",
-        "/// c(q, qd) = (d/dq dE/dqd) qd - dE/dq, so that M qdd + c = Q.",
-        "void velocityTerms(const double* q, const double* qd, const PaperSymbols& p, double* c);",
-        "/// Deflection g_e(q, u) of every element, its Jacobian dg_e/dq (kNumElements x n)",
-        "/// and its explicit rate from the inputs, dg_e/du * ud.",
-        "void deflections(const double* q, const double* u, const double* ud, const PaperSymbols& p,",
-        "                 double* g, double* J, double* g_input_rate);",
-        "/// Car-body points (T5000): position, Jacobian (kNumPoints x n) and (dJ/dt) qd.",
-        "void carbodyPoints(const double* q, const double* qd, const PaperSymbols& p,",
-        "                   double* position, double* J, double* convective);",
+        "/// One variant of the equations (the same elements and points in the same order).",
+        "struct Equations {",
+        "  const char* variant;   // \"paper\" | \"corrected\"",
+        "  /// M(q) = d2E/dqd2 (n x n).",
+        "  void (*massMatrix)(const double* q, const PaperSymbols& p, double* M);",
+        "  /// c(q, qd) = (d/dq dE/dqd) qd - dE/dq, so that M qdd + c = Q.",
+        "  void (*velocityTerms)(const double* q, const double* qd, const PaperSymbols& p, double* c);",
+        "  /// Deflection g_e(q, u) of every element, its Jacobian dg_e/dq (kNumElements x n)",
+        "  /// and its explicit rate from the inputs, dg_e/du * ud.",
+        "  void (*deflections)(const double* q, const double* u, const double* ud, const PaperSymbols& p,",
+        "                      double* g, double* J, double* g_input_rate);",
+        "  /// Car-body points (T5000): position, Jacobian (kNumPoints x n) and (dJ/dt) qd.",
+        "  void (*carbodyPoints)(const double* q, const double* qd, const PaperSymbols& p,",
+        "                        double* position, double* J, double* convective);",
+        "};",
+        "",
+        "/// The paper's energies (App. A), PaperEquations.cpp.",
+        "extern const Equations kPaperEquations;",
+        "/// The paper's plus the second-order terms of the exact kinematics, CorrectedEquations.cpp",
+        "/// (docs/crosscheck.md).",
+        "extern const Equations kCorrectedEquations;",
         "",
         "}  // namespace railcar::closedform::generated",
     ]
@@ -443,15 +666,48 @@ def generate_markdown(M, c, elements):
     return "\n".join(out) + "\n"
 
 
+def generate_corrections_markdown(element_list, kinematic_corrections):
+    out = ["# Corrections of the closed-form model (corrected variant)", "",
+           "Generated by `tools/derive_closedform.py`; do not edit. The `corrected` variant of the",
+           "closed-form model (`--closedform-variant corrected`) adds to each deflection g_e of the",
+           "paper's energies ([derived-equations.md](derived-equations.md)) the term Delta g_e below:",
+           "the difference between the exact deflection of the Simbody element",
+           "(`src/simbody/forces/`) and the paper's, expanded to second order in the rotation angles",
+           "with the translations kept exact. The bolster CGs in the kinetic energy get the same",
+           "treatment. [crosscheck.md](crosscheck.md) names the terms, says where they come from and",
+           "sizes them. Coordinates are the paper's (q1..q27, docs/model.md); z's are measured from",
+           "the free lengths, hc is the car-body CG height above the rail at the free length.", "",
+           "## Element deflections", "",
+           "| element | paper | Delta g_e |", "|---|---|---|"]
+    for name, sym, g, term, delta in element_list:
+        out.append("| %s | %s (%s) | `%s` |" % (name, sym, term, delta if delta != 0 else "0"))
+    out += ["", "## Bolster CG positions in the kinetic energy", "",
+            "The paper moves each bolster laterally with the car body's center-plate point",
+            "(x2 = x1 - r1 sin psi1 - d1 sin alpha1) and not at all longitudinally; in Simbody its",
+            "CG hangs r2 below its own plate point, which slides along the car's vertical.", "",
+            "| coordinate | Delta |", "|---|---|"]
+    for name, d in kinematic_corrections:
+        out.append("| %s | `%s` |" % (name, d))
+    return "\n".join(out) + "\n"
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--check", action="store_true", help="fail if the committed files are stale")
     args = ap.parse_args()
-    M, c, elements, points = derive()
+    M, c, elements, points = derive(E, ELEMENTS, POINTS)
+    corrected = corrected_elements()
+    E_c, kin_corr = corrected_kinetic_energy()
+    Mc, cc, elements_c, points_c = derive(E_c, [(n_, s_, g_, t_) for n_, s_, g_, t_, _ in corrected],
+                                          corrected_points())
     files = {
-        CPP_OUT: generate_cpp(M, c, elements, points),
+        CPP_OUT: generate_cpp(M, c, elements, points, "paper"),
+        CPP_OUT.replace("PaperEquations.cpp", "CorrectedEquations.cpp"):
+            generate_cpp(Mc, cc, elements_c, points_c, "corrected"),
         CPP_OUT.replace(".cpp", ".h"): generate_header(elements, points),
         MD_OUT: generate_markdown(M, c, elements),
+        MD_OUT.replace("derived-equations.md", "derived-corrections.md"):
+            generate_corrections_markdown(corrected, kin_corr),
     }
     stale = []
     for path, text in files.items():

@@ -3,6 +3,7 @@
 
     /usr/bin/python3 tools/plot.py run DIR [--out DIR/plots]      time histories of a run
     /usr/bin/python3 tools/plot.py sweep DIR [--out DIR/plots]    response vs speed (sweep.json)
+    /usr/bin/python3 tools/plot.py sweep DIR DIR ... [--out D]     several sweeps' roll p-p overlaid
     /usr/bin/python3 tools/plot.py spectrum FILE.json [--out DIR] amplitude spectrum and PSD
     /usr/bin/python3 tools/plot.py compare DIR [DIR2] [--out ...] two engines' channels overlaid
 
@@ -551,9 +552,8 @@ UNIT_AXIS = {"deg": "angle (deg)", "lb": "force (lb)", "s": "time (s)", "g": "ac
              "in": "displacement (in)", "Hz": "frequency (Hz)"}
 
 
-def plot_sweep(args):
-    load_libraries()
-    path = args.dir
+def read_sweep_rows(path):
+    """(doc, rows sorted by speed) of a sweep.json (or its directory); PlotError if malformed."""
     if os.path.isdir(path):
         path = os.path.join(path, "sweep.json")
     doc = read_json(path)
@@ -564,7 +564,41 @@ def plot_sweep(args):
         for key in ("speed_mph", "max_roll_pp_deg"):
             if not isinstance(r.get(key), (int, float)):
                 raise PlotError(f"{path}: rows[{k}]: no number '{key}'")
-    rows = sorted(rows, key=lambda r: r["speed_mph"])
+    return path, doc, sorted(rows, key=lambda r: r["speed_mph"])
+
+
+def plot_sweep_overlay(args):
+    """sweeps.png: max roll p-p against speed of several sweeps (e.g. engines), critical speeds marked."""
+    load_libraries()
+    out_dir = args.out or os.path.join(os.path.dirname(os.path.abspath(args.dir[0])), "plots")
+    ensure_dir(out_dir)
+    written = []
+    fig, axes = new_figure(1, "Max roll p-p against speed", height_per_row=4.0, width=10.0)
+    ax = axes[0]
+    for j, d in enumerate(args.dir):
+        path, doc, rows = read_sweep_rows(d)
+        v = np.array([r["speed_mph"] for r in rows], dtype=float)
+        roll = np.array([r["max_roll_pp_deg"] for r in rows], dtype=float)
+        label = str(doc.get("engine", os.path.basename(os.path.dirname(path))))
+        crit = doc.get("critical_speed_mph")
+        if isinstance(crit, (int, float)) and not isinstance(crit, bool):
+            i = int(np.argmin(np.abs(v - crit)))
+            label += f" (critical {fmt(crit)} mph, {fmt(roll[i])} deg)"
+            ax.plot([v[i]], [roll[i]], "*", color=f"C{j}", ms=12, zorder=6)
+        ax.plot(v, roll, "o-", ms=3, lw=1.3, color=f"C{j}", label=label)
+    ax.set_ylabel("max roll p-p (deg)")
+    ax.set_xlabel("speed (mph)")
+    legend_right(ax)
+    save(fig, out_dir, "sweeps.png", written)
+    report(written)
+    return 0
+
+
+def plot_sweep(args):
+    if len(args.dir) > 1:
+        return plot_sweep_overlay(args)
+    load_libraries()
+    path, doc, rows = read_sweep_rows(args.dir[0])
     v = np.array([r["speed_mph"] for r in rows], dtype=float)
     crit = doc.get("critical_speed_mph")
     crit = crit if isinstance(crit, (int, float)) and not isinstance(crit, bool) else None
@@ -869,7 +903,9 @@ def build_parser():
     s = sub.add_parser("sweep", help="response vs speed from sweep.json, critical speed marked",
                        description="sweep.png from DIR/sweep.json of `railcar sweep --out DIR` (or "
                        "the JSON file itself): max roll p-p and the other metrics vs speed.")
-    s.add_argument("dir", metavar="DIR", help="sweep output directory, or its sweep.json")
+    s.add_argument("dir", metavar="DIR", nargs="+",
+                   help="sweep output directory, or its sweep.json; several: sweeps.png overlays their max "
+                        "roll p-p against speed")
     s.add_argument("--out", metavar="DIR", help="where the PNG goes (default: DIR/plots)")
     s.set_defaults(func=plot_sweep)
 

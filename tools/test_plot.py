@@ -232,6 +232,25 @@ class SyntheticFigures(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         check_png(self, os.path.join(self.tmp, "plots", "sweep.png"))
 
+    def test_sweep_overlay_of_several_sweeps(self):
+        dirs = []
+        for k, engine in enumerate(("closedform", "simbody")):
+            d = os.path.join(self.tmp, engine)
+            os.makedirs(d)
+            rows = [{"speed_mph": v, "max_roll_pp_deg": 10 / (1 + (v - 17 - k) ** 2)} for v in (15, 16, 17, 18, 19)]
+            with open(os.path.join(d, "sweep.json"), "w") as f:
+                json.dump({"critical_speed_mph": 17 + k, "engine": engine, "rows": rows}, f)
+            dirs.append(d)
+        r = run_plot("sweep", dirs[0], dirs[1], "--out", os.path.join(self.tmp, "o"))
+        self.assertEqual(r.returncode, 0, r.stderr)
+        check_png(self, os.path.join(self.tmp, "o", "sweeps.png"))
+        # a malformed second sweep stops the tool with its file named
+        with open(os.path.join(dirs[1], "sweep.json"), "w") as f:
+            json.dump({"rows": [{"speed_mph": 1}]}, f)
+        bad = run_plot("sweep", dirs[0], dirs[1], "--out", os.path.join(self.tmp, "o2"))
+        self.assertNotEqual(bad.returncode, 0)
+        self.assertIn("max_roll_pp_deg", bad.stderr)
+
     def test_spectrum_psd_only_and_with_amplitude_spectrum(self):
         f = [0.1 * k for k in range(64)]
         psd = {"frequency_hz": f, "density": [math.exp(-((x - 2.0) / 0.3) ** 2) for x in f], "unit": "g^2/Hz"}

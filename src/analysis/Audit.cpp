@@ -27,14 +27,19 @@ struct Responses {
   double static_accel = 0.0;
 };
 
-Responses responses(Engine& e, const std::vector<Eigen::VectorXd>& dq, const std::vector<Eigen::VectorXd>& dqd) {
+Responses responses(Engine& e, const std::vector<Eigen::VectorXd>& dq, const std::vector<Eigen::VectorXd>& dqd,
+                    bool first_order) {
   const RailInputs level{};
   const Eigen::VectorXd q0 = e.staticEquilibrium(level);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(q0.size());
   Responses r;
   auto run = [&](std::vector<Eigen::VectorXd>& out) {
     const Eigen::VectorXd a0 = e.accelerationsAt(q0, zero, level);
-    for (std::size_t k = 0; k < dq.size(); ++k) out.push_back(e.accelerationsAt(q0 + dq[k], dqd[k], level) - a0);
+    for (std::size_t k = 0; k < dq.size(); ++k) {
+      const Eigen::VectorXd plus = e.accelerationsAt(q0 + dq[k], dqd[k], level);
+      out.push_back(first_order ? Eigen::VectorXd(0.5 * (plus - e.accelerationsAt(q0 - dq[k], -dqd[k], level)))
+                                : Eigen::VectorXd(plus - a0));
+    }
     return a0;
   };
   r.static_accel = run(r.full).lpNorm<Eigen::Infinity>();
@@ -65,7 +70,7 @@ AuditResult runAudit(Engine& reference, Engine& other, const AuditOptions& o) {
     dq.push_back(a);
     dqd.push_back(b);
   }
-  const Responses ra = responses(reference, dq, dqd), rb = responses(other, dq, dqd);
+  const Responses ra = responses(reference, dq, dqd, o.first_order), rb = responses(other, dq, dqd, o.first_order);
 
   AuditResult res;
   res.reference = reference.name();
@@ -123,6 +128,7 @@ nlohmann::json auditJson(const AuditResult& r) {
           {"states", r.options.states},
           {"amplitude", r.options.amplitude},
           {"seed", r.options.seed},
+          {"first_order", r.options.first_order},
           {"reference_static_accel", r.reference_static_accel},
           {"other_static_accel", r.other_static_accel}};
 }
@@ -131,7 +137,8 @@ std::string formatAuditTable(const AuditResult& r) {
   std::ostringstream out;
   char line[512];
   out << r.other << " against " << r.reference << ": accelerations at " << r.options.states
-      << " random states, amplitude " << r.options.amplitude << " (seed " << r.options.seed << ")\n";
+      << " random states, amplitude " << r.options.amplitude << " (seed " << r.options.seed << ")"
+      << (r.options.first_order ? ", first-order part" : "") << "\n";
   std::snprintf(line, sizeof line, "%-22s %10s %11s  %s\n", "dof", "rel diff", "scale", "largest shares (group: rel diff)");
   out << line;
   for (const auto& d : r.per_dof) {

@@ -19,6 +19,10 @@ struct AuditOptions {
   int states = 10;             // random states (besides the static equilibrium)
   double amplitude = 1e-6;     // perturbation of every q (in or rad) and qdot (in/s or rad/s)
   unsigned seed = 1;
+  /// Compare only the part of the responses that is odd in the perturbation,
+  /// (a(q0 + dq, dqd) - a(q0 - dq, -dqd)) / 2: the second-order terms cancel, so what is
+  /// left is the first-order (linearized) difference plus third-order terms.
+  bool first_order = false;
 };
 
 struct GroupShare {
@@ -45,12 +49,12 @@ struct AuditResult {
 /// Both engines must be built for the same vehicle and scenario. Each is evaluated
 /// about its own static equilibrium on level track, and the accelerations are the
 /// responses to the perturbation (the equilibrium's own residual accelerations are
-/// subtracted).
+/// subtracted; with options.first_order, the odd part of the responses).
 AuditResult runAudit(Engine& reference, Engine& other, const AuditOptions& options);
 
 /// {"max_rel_diff": ..., "per_dof": [{"dof": NAME, "rel_diff": ..., "scale": ...,
 /// "top_elements": [{"group": ..., "rel_diff": ...}, ...]}, ...], "reference", "other",
-/// "states", "amplitude", "seed", "reference_static_accel", "other_static_accel"}
+/// "states", "amplitude", "seed", "first_order", "reference_static_accel", "other_static_accel"}
 nlohmann::json auditJson(const AuditResult& r);
 std::string formatAuditTable(const AuditResult& r);
 

@@ -30,7 +30,8 @@ Comparison compareSeries(const TimeSeries& a, const TimeSeries& b, const std::st
     const auto& y = b.column(name);
     ChannelDifference d;
     d.channel = name;
-    double lo = x.empty() ? 0.0 : x[0], hi = lo, scale = 0.0, sum2 = 0.0;
+    double lo = x.empty() ? 0.0 : x[0], hi = lo, lo_b = y.empty() ? 0.0 : y[0], hi_b = lo_b;
+    double scale = 0.0, sum2 = 0.0;
     for (std::size_t i = 0; i < x.size(); ++i) {
       const double diff = y[i] - x[i];
       if (std::fabs(diff) > d.max_abs_diff) {
@@ -40,15 +41,18 @@ Comparison compareSeries(const TimeSeries& a, const TimeSeries& b, const std::st
       sum2 += diff * diff;
       lo = std::min(lo, x[i]);
       hi = std::max(hi, x[i]);
-      scale = std::max(scale, std::fabs(x[i]));
+      lo_b = std::min(lo_b, y[i]);
+      hi_b = std::max(hi_b, y[i]);
+      scale = std::max({scale, std::fabs(x[i]), std::fabs(y[i])});
     }
     d.rms_diff = x.empty() ? 0.0 : std::sqrt(sum2 / static_cast<double>(x.size()));
     d.peak_to_peak = hi - lo;
-    // normalize by the reference's peak-to-peak; a channel that does not move (e.g. roll in
-    // a symmetric bounce run) is normalized by its magnitude instead, so 0/0 never occurs
-    const double norm = std::max({d.peak_to_peak, 1e-6 * scale, 1e-300});
-    d.max_abs_diff_over_pp = d.max_abs_diff / norm;
-    d.rms_diff_over_pp = d.rms_diff / norm;
+    // normalize by the larger of the two runs' peak-to-peak (a switch that closes in one run
+    // only scores 1, not 1/0); a channel that moves in neither (e.g. roll in a symmetric
+    // bounce run) is normalized by its magnitude instead, so 0/0 never occurs
+    const double norm = std::max({d.peak_to_peak, hi_b - lo_b, 1e-6 * scale});
+    d.max_abs_diff_over_pp = norm > 0.0 ? d.max_abs_diff / norm : 0.0;
+    d.rms_diff_over_pp = norm > 0.0 ? d.rms_diff / norm : 0.0;
     if (d.max_abs_diff == 0.0) d.max_abs_diff_over_pp = d.rms_diff_over_pp = 0.0;
     c.channels.push_back(d);
   }

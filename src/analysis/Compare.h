@@ -16,7 +16,7 @@ struct ChannelDifference {
   double max_abs_diff = 0.0;        // max |b - a|, in the channel's unit
   double rms_diff = 0.0;            // sqrt(mean((b - a)^2))
   double peak_to_peak = 0.0;        // max - min of the reference run a
-  double max_abs_diff_over_pp = 0.0;  // max_abs_diff / peak_to_peak (0 when both are 0)
+  double max_abs_diff_over_pp = 0.0;  // max_abs_diff / max(p-p of a, p-p of b) (0 when both are 0)
   double rms_diff_over_pp = 0.0;
   double time_of_max_diff_s = 0.0;
 };
@@ -28,9 +28,10 @@ struct Comparison {
 };
 
 /// Compares every channel the two series share. Both must have the same sample
-/// times (to 1e-9 s); throws railcar::Error otherwise. The normalization is the
-/// reference's peak-to-peak, or 1e-6 of its magnitude for a channel that does not
-/// move (e.g. roll in a symmetric bounce run), so constant channels never divide by zero.
+/// times (to 1e-9 s); throws railcar::Error otherwise. The normalization is the larger of
+/// the two runs' peak-to-peak (a switch that closes in one run only scores 1), or 1e-6 of
+/// the channel's magnitude for a channel that moves in neither (e.g. roll in a symmetric
+/// bounce run), so constant channels never divide by zero.
 Comparison compareSeries(const TimeSeries& a, const TimeSeries& b, const std::string& label_a,
                          const std::string& label_b);
 

@@ -193,7 +193,7 @@ Scenario levelTrackScenario(const Scenario& scenario) {
 
 ModesResult computeModes(Engine& engine, const ModesOptions& o) {
   const int n = engine.numCoordinates();
-  const auto& coord = channels::coordinateNames();
+  const std::vector<std::string> coord = engine.coordinateNames();   // 27, or more (docs/flexible.md)
   if (n != static_cast<int>(coord.size()))
     throw Error("modes: engine '" + engine.name() + "' has " + std::to_string(n) + " coordinates; the modes need the paper's " +
                 std::to_string(coord.size()));

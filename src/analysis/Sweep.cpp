@@ -92,8 +92,9 @@ SweepResult runSweep(const VehicleParameters& vehicle, const Scenario& scenario,
     applyScenarioOverrides(sc, v, options.duration_s, "", vehicle);
     scenarios.push_back(sc);
   }
-  // Fail early, in this thread, for an unknown engine name.
-  (void)makeEngine(options.engine, vehicle, scenarios.front());
+  // Fail early, in this thread, for an unknown engine name; the engine's own name (e.g.
+  // closedform-corrected) labels the result.
+  const std::string engine_name = makeEngine(options.engine, vehicle, scenarios.front(), options.engine_settings)->name();
 
   int jobs = options.jobs > 0 ? options.jobs : static_cast<int>(std::thread::hardware_concurrency());
   jobs = std::max(1, std::min<int>(jobs, static_cast<int>(speeds.size())));
@@ -118,7 +119,7 @@ SweepResult runSweep(const VehicleParameters& vehicle, const Scenario& scenario,
       const std::size_t i = next.fetch_add(1);
       if (i >= n || failed.load()) return;
       try {
-        auto engine = makeEngine(options.engine, vehicle, scenarios[i]);
+        auto engine = makeEngine(options.engine, vehicle, scenarios[i], options.engine_settings);
         auto last = std::chrono::steady_clock::now();
         ProgressCallback cb;
         if (progress)
@@ -153,7 +154,7 @@ SweepResult runSweep(const VehicleParameters& vehicle, const Scenario& scenario,
 
   SweepResult res;
   res.scenario = scenario.name;
-  res.engine = options.engine;
+  res.engine = engine_name;
   res.duration_s = scenarios.front().duration_s;
   res.jobs = jobs;
   res.rows = std::move(rows);

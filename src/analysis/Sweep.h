@@ -47,7 +47,8 @@ struct SweepRow {
 };
 
 struct SweepOptions {
-  std::string engine = "closedform";
+  std::string engine = "simbody";
+  EngineSettings engine_settings;           // the closed-form variant
   IntegratorOptions integrator;
   int jobs = 0;                             // worker threads; <= 0: std::thread::hardware_concurrency()
   std::optional<double> duration_s;         // override of the scenario's duration

@@ -79,7 +79,7 @@ struct AnalysisCommands::State {
     std::string speeds;
     int jobs = 0;
     std::string out;
-    double rtol = 1e-7;
+    std::optional<double> rtol;        // empty: the engine's default
     bool quiet = false;
   } sw;
 
@@ -122,9 +122,10 @@ AnalysisCommands::AnalysisCommands(CLI::App& app) : s_(std::make_unique<State>()
       ->required();
   s.sweep->add_option("--jobs", s.sw.jobs, "parallel runs (default: the number of cores)")
       ->check(CLI::PositiveNumber);
-  s.sweep->add_option("--rtol", s.sw.rtol, "dopri5 relative tolerance (absolute = rtol/100)")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+  s.sweep->add_option("--rtol", s.sw.rtol,
+                      "dopri5 relative tolerance (absolute = rtol/100); default: 1e-5 for simbody, 1e-7 for "
+                      "closedform (docs/performance.md)")
+      ->check(CLI::PositiveNumber);
   s.sweep->add_option("--out", s.sw.out, "output directory (default: out/sweep-SCENARIO)");
   s.sweep->add_flag("--quiet", s.sw.quiet, "no progress bar");
 
@@ -311,9 +312,13 @@ int AnalysisCommands::State::runSweep() {
 
   analysis::SweepOptions o;
   o.engine = sw.model.engine;
+  o.engine_settings = engineSettings(sw.model);
   o.jobs = sw.jobs;
-  o.integrator.relative_tolerance = sw.rtol;
-  o.integrator.absolute_tolerance = sw.rtol * 1e-2;
+  o.integrator = defaultIntegratorOptions(sw.model.engine);
+  if (sw.rtol) {
+    o.integrator.relative_tolerance = *sw.rtol;
+    o.integrator.absolute_tolerance = *sw.rtol * 1e-2;
+  }
   analysis::SweepProgress progress;
   const ProgressBar bar(sw.quiet);
   if (bar.enabled())
@@ -331,7 +336,7 @@ int AnalysisCommands::State::runSweep() {
   j["scenario_file"] = scenario.source_file;
   j["freight_location"] = scenario.freight.name;
   j["damping"] = dampingName(vehicle.damping.model);
-  j["rtol"] = sw.rtol;
+  j["rtol"] = o.integrator.relative_tolerance;
   writeTextFileAtomically(dir + "/sweep.csv", analysis::sweepCsv(r));
   writeTextFileAtomically(dir + "/sweep.json", j.dump(2) + "\n");
   std::cout << "railcar sweep: " << r.scenario << ", " << speeds.size() << " speeds, " << r.duration_s
@@ -349,12 +354,15 @@ int AnalysisCommands::State::runModes() {
   const VehicleParameters& vehicle = model.vehicle;
   const Scenario& scenario = model.scenario;
   const Scenario level = analysis::levelTrackScenario(scenario);
-  auto engine = makeEngine(mo.model.engine, vehicle, level);
+  auto engine = makeEngine(mo.model.engine, vehicle, level, engineSettings(mo.model));
   analysis::ModesOptions opt;
   if (mo.angle_length_in)
     opt.angle_length_in = *mo.angle_length_in;
   else
     opt.coordinate_scale_in = analysis::radiusOfGyrationScales(vehicle);
+  // a flexible car body's joint angles (docs/flexible.md): the car body's roll radius of gyration
+  while (!opt.coordinate_scale_in.empty() && int(opt.coordinate_scale_in.size()) < engine->numCoordinates())
+    opt.coordinate_scale_in.push_back(opt.coordinate_scale_in[3]);
   const analysis::ModesResult r = analysis::computeModes(*engine, opt);
   if (mo.json) {
     nlohmann::json j = analysis::modesJson(r);

@@ -29,6 +29,9 @@ CLI::App* addAuditCommand(CLI::App& app, AuditOptions& o) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_option("--seed", o.seed, "random seed")->capture_default_str();
+  cmd->add_flag("--first-order", o.first_order,
+                "compare only the odd part of the responses, (a(q0+dq) - a(q0-dq))/2: the linearized "
+                "difference, without the second-order terms");
   cmd->add_flag("--json", o.json, "print JSON");
   return cmd;
 }
@@ -36,12 +39,13 @@ CLI::App* addAuditCommand(CLI::App& app, AuditOptions& o) {
 int runAuditCommand(const AuditOptions& o) {
   const auto [a, b] = parseEnginePair(o.engines);
   const Loaded l = loadModel(o.model);
-  auto ref = makeEngine(a, l.vehicle, l.scenario);
-  auto other = makeEngine(b, l.vehicle, l.scenario);
+  auto ref = makeEngine(a, l.vehicle, l.scenario, engineSettings(o.model));
+  auto other = makeEngine(b, l.vehicle, l.scenario, engineSettings(o.model));
   analysis::AuditOptions ao;
   ao.states = o.states;
   ao.amplitude = o.amplitude;
   ao.seed = o.seed;
+  ao.first_order = o.first_order;
   const analysis::AuditResult r = analysis::runAudit(*ref, *other, ao);
   if (o.json)
     std::cout << analysis::auditJson(r).dump(2) << "\n";

@@ -16,6 +16,7 @@ struct AuditOptions {
   int states = 10;
   double amplitude = 1e-6;
   unsigned seed = 1;
+  bool first_order = false;
   bool json = false;
 };
 

@@ -12,6 +12,7 @@
 
 #include "app/AnalysisCommands.h"
 #include "app/AuditCommand.h"
+#include "app/DampingCommand.h"
 #include "app/CommonOptions.h"
 #include "app/CompareCommand.h"
 #include "app/Plotting.h"
@@ -47,8 +48,8 @@ struct RunOptions {
 
 int runCommand(const RunOptions& o) {
   Loaded l = loadModel(o.model);
-  auto engine = makeEngine(o.model.engine, l.vehicle, l.scenario);
-  const IntegratorOptions io = integratorOptions(o.integrator);
+  auto engine = makeEngine(o.model.engine, l.vehicle, l.scenario, engineSettings(o.model));
+  const IntegratorOptions io = integratorOptions(o.integrator, o.model.engine);
   const RunResult r = simulate(*engine, l.scenario, io, terminalProgress(o.quiet));
   nlohmann::json summary = computeSummary(r.series);
   nlohmann::json run = {
@@ -59,8 +60,11 @@ int runCommand(const RunOptions& o) {
       {"speed_mph", l.scenario.speed_mph},
       {"duration_s", l.scenario.duration_s},
       {"damping", dampingName(l.vehicle.damping.model)},
+      {"truck_type", truckTypeName(l.vehicle.damping.truck_type)},   // docs/damping.md
+      {"carbody", carBodyModelName(l.vehicle.carbody.model)},   // docs/flexible.md
       {"freight_location", l.scenario.freight.name},
       {"integrator", o.integrator.method},
+      {"rtol", io.relative_tolerance},
       {"force_evaluations", r.evaluations},
       {"wall_time_s", r.wall_time_s}};
   nlohmann::json doc = summary;
@@ -94,7 +98,7 @@ struct StaticOptions {
 
 int staticCommand(const StaticOptions& o) {
   Loaded l = loadModel(o.model);
-  auto engine = makeEngine(o.model.engine, l.vehicle, l.scenario);
+  auto engine = makeEngine(o.model.engine, l.vehicle, l.scenario, engineSettings(o.model));
   // the paper's static state: level track (App. A origin convention: free-length positions)
   const Eigen::VectorXd q = engine->staticEquilibrium(RailInputs{});
   std::vector<double> ch;
@@ -153,21 +157,25 @@ struct BenchOptions {
 
 int benchCommand(const BenchOptions& o) {
   Loaded l = loadModel(o.model);
-  const IntegratorOptions io = integratorOptions(o.integrator);
+  const IntegratorOptions io = integratorOptions(o.integrator, o.model.engine);
   double best = 1e300;
   long evals = 0;
+  std::string engine_name;
   for (int i = 0; i < o.repeat; ++i) {
-    auto engine = makeEngine(o.model.engine, l.vehicle, l.scenario);
+    auto engine = makeEngine(o.model.engine, l.vehicle, l.scenario, engineSettings(o.model));
     const RunResult r = simulate(*engine, l.scenario, io);
     best = std::min(best, r.wall_time_s);
     evals = r.evaluations;
+    engine_name = engine->name();
   }
-  nlohmann::json j = {{"engine", o.model.engine},
+  nlohmann::json j = {{"engine", engine_name},
                       {"scenario", l.scenario.name},
                       {"speed_mph", l.scenario.speed_mph},
                       {"duration_s", l.scenario.duration_s},
                       {"damping", dampingName(l.vehicle.damping.model)},
+                      {"carbody", carBodyModelName(l.vehicle.carbody.model)},
                       {"integrator", o.integrator.method},
+                      {"rtol", io.relative_tolerance},
                       {"repeats", o.repeat},
                       {"best_wall_time_s", best},
                       {"wall_time_per_simulated_s", best / l.scenario.duration_s},
@@ -208,6 +216,9 @@ int runCli(int argc, char** argv) {
   AuditOptions audit;
   auto* audit_cmd = addAuditCommand(app, audit);
 
+  DampingOptions damping;
+  auto* damping_cmd = addDampingCommand(app, damping);
+
   BenchOptions bench;
   auto* bench_cmd = app.add_subcommand("bench", "wall time per simulated second of a scenario");
   addModelOptions(bench_cmd, bench.model, ModelOptionSet{/*speed=*/true, /*duration=*/true});
@@ -230,6 +241,7 @@ int runCli(int argc, char** argv) {
     if (*validate_cmd) return runValidateCommand(validate);
     if (*compare_cmd) return runCompareCommand(compare);
     if (*audit_cmd) return runAuditCommand(audit);
+    if (*damping_cmd) return runDampingCommand(damping);
     if (analysis.selected()) return analysis.run();
   } catch (const std::exception& e) {
     std::cerr << "railcar: error: " << e.what() << "\n";

@@ -24,14 +24,29 @@ void addModelOptions(CLI::App* cmd, ModelOptions& o, ModelOptionSet which) {
   cmd->add_option("--freight-location", o.freight_location,
                   "freight element on the car body: cg | roof | front_floor (default: the scenario's)");
   cmd->add_option("--engine", o.engine,
-                  "dynamics engine: closedform (the paper's equations) | simbody (docs/simbody.md)")
+                  "dynamics engine: simbody (the multibody model, docs/simbody.md) | closedform (the paper's equations, docs/model.md)")
       ->check(CLI::IsMember(engineNames()))
       ->capture_default_str();
+  cmd->add_option("--closedform-variant", o.closedform_variant,
+                  "equations of the closedform engine: paper (App. A exactly) | corrected (plus the "
+                  "second-order kinematic terms that make it agree with simbody to first order, "
+                  "docs/crosscheck.md)")
+      ->check(CLI::IsMember({"paper", "corrected"}))
+      ->capture_default_str();
+  cmd->add_option("--carbody", o.carbody,
+                  "car-body model: rigid (the paper's) | torsional-two-mass | beam (simbody only, "
+                  "docs/flexible.md); default: the vehicle file's carbody.model")
+      ->check(CLI::IsMember({"rigid", "torsional-two-mass", "beam"}));
   if (which.damping)
     cmd->add_option("--damping", o.damping,
-                    "truck damping: viscous (C-1 equivalent viscous) | coulomb (SGNFUN); "
-                    "default: the vehicle file's damping.model")
-        ->check(CLI::IsMember({"viscous", "coulomb"}));
+                    "truck damping: viscous (C-1 equivalent viscous) | coulomb (SGNFUN) | friction_wedge "
+                    "(stick-slip wedges, docs/damping.md); default: the vehicle file's damping.model")
+        ->check(CLI::IsMember({"viscous", "coulomb", "friction_wedge"}));
+  if (which.damping)
+    cmd->add_option("--truck-type", o.truck_type,
+                    "wedge arrangement: constant_damped | variable_damped (docs/damping.md); "
+                    "default: the vehicle file's damping.truck_type")
+        ->check(CLI::IsMember({"constant_damped", "variable_damped"}));
 }
 
 Loaded loadModel(const ModelOptions& o) {
@@ -39,12 +54,33 @@ Loaded loadModel(const ModelOptions& o) {
   l.vehicle = loadVehicle(resolveVehiclePath(o.vehicle));
   if (o.damping == "viscous") l.vehicle.damping.model = DampingModel::Viscous;
   if (o.damping == "coulomb") l.vehicle.damping.model = DampingModel::Coulomb;
+  if (o.damping == "friction_wedge") l.vehicle.damping.model = DampingModel::FrictionWedge;
+  if (o.truck_type == "constant_damped") l.vehicle.damping.truck_type = TruckType::ConstantDamped;
+  if (o.truck_type == "variable_damped") l.vehicle.damping.truck_type = TruckType::VariableDamped;
+  if (!o.carbody.empty()) l.vehicle.carbody.model = parseCarBodyModel(o.carbody, "--carbody");
   l.scenario = loadScenario(resolveScenarioPath(o.scenario), l.vehicle);
   applyScenarioOverrides(l.scenario, o.speed_mph, o.duration_s, o.freight_location, l.vehicle);
   return l;
 }
 
-const char* dampingName(DampingModel m) { return m == DampingModel::Coulomb ? "coulomb" : "viscous"; }
+EngineSettings engineSettings(const ModelOptions& o) {
+  EngineSettings s;
+  s.closedform_variant = parseVariant(o.closedform_variant, "--closedform-variant");
+  return s;
+}
+
+CarBodyModel parseCarBodyModel(const std::string& text, const std::string& option) {
+  for (CarBodyModel m : {CarBodyModel::Rigid, CarBodyModel::TorsionalTwoMass, CarBodyModel::Beam})
+    if (text == carBodyModelName(m)) return m;
+  throw Error(option + ": expected rigid, torsional-two-mass or beam, got '" + text + "'");
+}
+
+const char* dampingName(DampingModel m) {
+  return m == DampingModel::Coulomb ? "coulomb" : m == DampingModel::FrictionWedge ? "friction_wedge" : "viscous";
+}
+const char* truckTypeName(TruckType t) {
+  return t == TruckType::VariableDamped ? "variable_damped" : "constant_damped";
+}
 
 std::vector<std::string> parseEngineList(const std::string& text) {
   std::vector<std::string> out;
@@ -68,17 +104,20 @@ void addIntegratorOptions(CLI::App* cmd, IntegratorChoice& c) {
       ->check(CLI::IsMember({"rk4", "dopri5"}))
       ->capture_default_str();
   cmd->add_option("--step-s", c.step_s, "RK4 step, s")->check(CLI::PositiveNumber)->capture_default_str();
-  cmd->add_option("--rtol", c.rtol, "dopri5 relative tolerance (absolute = rtol/100 in in, rad)")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+  cmd->add_option("--rtol", c.rtol,
+                  "dopri5 relative tolerance (absolute = rtol/100 in in, rad); default: 1e-5 for simbody, "
+                  "1e-7 for closedform (docs/performance.md)")
+      ->check(CLI::PositiveNumber);
 }
 
-IntegratorOptions integratorOptions(const IntegratorChoice& c) {
-  IntegratorOptions o;
+IntegratorOptions integratorOptions(const IntegratorChoice& c, const std::string& engine) {
+  IntegratorOptions o = defaultIntegratorOptions(engine);
   o.kind = c.method == "rk4" ? IntegratorKind::RK4 : IntegratorKind::DormandPrince45;
   o.rk4_step_s = c.step_s;
-  o.relative_tolerance = c.rtol;
-  o.absolute_tolerance = c.rtol * 1e-2;
+  if (c.rtol) {
+    o.relative_tolerance = *c.rtol;
+    o.absolute_tolerance = *c.rtol * 1e-2;
+  }
   return o;
 }
 

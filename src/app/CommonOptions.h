@@ -22,8 +22,11 @@ struct ModelOptions {
   std::optional<double> speed_mph;
   std::optional<double> duration_s;
   std::string freight_location;        // empty: the scenario's
-  std::string engine = "closedform";
+  std::string engine = "simbody";     // issue 3: Simbody is the default engine
   std::string damping;                 // empty: the vehicle file's
+  std::string carbody;                 // empty: the vehicle file's carbody.model (docs/flexible.md)
+  std::string truck_type;              // empty: the vehicle file's damping.truck_type
+  std::string closedform_variant = "paper";   // paper | corrected (docs/crosscheck.md)
 };
 
 /// Which of the optional model options a command takes (--vehicle, --scenario,
@@ -45,7 +48,14 @@ struct Loaded {
 /// and freight-location options (errors name the file and key, or the option).
 Loaded loadModel(const ModelOptions& o);
 
+/// The engine settings of the options (--closedform-variant).
+EngineSettings engineSettings(const ModelOptions& o);
+
 const char* dampingName(DampingModel m);
+
+/// "rigid" | "torsional-two-mass" | "beam" -> the car-body model; throws railcar::Error naming `option`.
+CarBodyModel parseCarBodyModel(const std::string& text, const std::string& option);
+const char* truckTypeName(TruckType t);
 
 /// "A,B,..." -> distinct names of engineNames(); throws railcar::Error naming --engines.
 std::vector<std::string> parseEngineList(const std::string& text);
@@ -53,11 +63,12 @@ std::vector<std::string> parseEngineList(const std::string& text);
 struct IntegratorChoice {
   std::string method = "dopri5";
   double step_s = 1.0e-4;
-  double rtol = 1.0e-7;
+  std::optional<double> rtol;          // empty: the engine's default (defaultRelativeTolerance)
 };
 
 void addIntegratorOptions(CLI::App* cmd, IntegratorChoice& c);
-IntegratorOptions integratorOptions(const IntegratorChoice& c);
+/// The options for a run of `engine` (its default tolerance unless --rtol is given).
+IntegratorOptions integratorOptions(const IntegratorChoice& c, const std::string& engine);
 
 /// Draws "[#####-----]  45%  SUFFIX" on stderr, when stderr is a terminal and not `quiet`.
 class ProgressBar {

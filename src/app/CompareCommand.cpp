@@ -25,6 +25,11 @@ CLI::App* addCompareCommand(CLI::App& app, CompareOptions& o) {
   addModelOptions(cmd, o.model, ModelOptionSet{/*speed=*/true, /*duration=*/true});
   cmd->remove_option(cmd->get_option("--engine"));
   cmd->add_option("--engines", o.engines, "REFERENCE,OTHER engines (closedform, simbody)")->capture_default_str();
+  cmd->add_option("--reference-carbody", o.reference_carbody,
+                  "car body of the reference run (rigid | torsional-two-mass | beam); then --engines may "
+                  "name one engine for both runs, e.g. --engines simbody --carbody beam --reference-carbody "
+                  "rigid (docs/flexible.md)")
+      ->check(CLI::IsMember({"rigid", "torsional-two-mass", "beam"}));
   addIntegratorOptions(cmd, o.integrator);
   cmd->add_option("--out", o.out, "output directory (default: out/compare-SCENARIO)");
   cmd->add_option("--top", o.top, "rows of the ranked table")->check(CLI::PositiveNumber)->capture_default_str();
@@ -34,23 +39,36 @@ CLI::App* addCompareCommand(CLI::App& app, CompareOptions& o) {
 }
 
 int runCompareCommand(const CompareOptions& o) {
-  const auto [a, b] = parseEnginePair(o.engines);
+  const bool one_engine = !o.reference_carbody.empty() && o.engines.find(',') == std::string::npos;
+  const auto [engine_a, engine_b] = one_engine ? std::make_pair(o.engines, o.engines) : parseEnginePair(o.engines);
   const Loaded l = loadModel(o.model);
-  const IntegratorOptions io = integratorOptions(o.integrator);
+  VehicleParameters vehicle_a = l.vehicle;   // the reference run's car body may differ (docs/flexible.md)
+  if (!o.reference_carbody.empty())
+    vehicle_a.carbody.model = parseCarBodyModel(o.reference_carbody, "--reference-carbody");
+  // run labels (and directories): the engine, with the car body when they differ
+  const bool label_carbody = vehicle_a.carbody.model != l.vehicle.carbody.model;
+  // a corrected closed form is labelled as its engine names itself (closedform-corrected)
+  const bool corrected = engineSettings(o.model).closedform_variant == ClosedFormVariant::Corrected;
+  auto engineLabel = [corrected](const std::string& e) {
+    return e == "closedform" && corrected ? std::string("closedform-corrected") : e;
+  };
+  const std::string a = engineLabel(engine_a) + (label_carbody ? std::string("-") + carBodyModelName(vehicle_a.carbody.model) : "");
+  const std::string b = engineLabel(engine_b) + (label_carbody ? std::string("-") + carBodyModelName(l.vehicle.carbody.model) : "");
+  if (a == b) throw Error("--engines: expected REFERENCE,OTHER (two engines), got '" + o.engines + "'");
   // one engine per thread: independent systems (docs/analysis.md)
   RunResult ra, rb;
   std::exception_ptr ea, eb;
-  auto run = [&](const std::string& name, RunResult& r, std::exception_ptr& err) {
+  auto run = [&](const std::string& name, const VehicleParameters& vehicle, RunResult& r, std::exception_ptr& err) {
     try {
-      auto engine = makeEngine(name, l.vehicle, l.scenario);
-      r = simulate(*engine, l.scenario, io);
+      auto engine = makeEngine(name, vehicle, l.scenario, engineSettings(o.model));
+      r = simulate(*engine, l.scenario, integratorOptions(o.integrator, name));   // each engine's default rtol
     } catch (...) {
       err = std::current_exception();
     }
   };
   if (!o.quiet) std::cerr << "compare: running " << a << " and " << b << "\n";
-  std::thread other([&] { run(b, rb, eb); });
-  run(a, ra, ea);
+  std::thread other([&] { run(engine_b, l.vehicle, rb, eb); });
+  run(engine_a, vehicle_a, ra, ea);
   other.join();
   if (ea) std::rethrow_exception(ea);
   if (eb) std::rethrow_exception(eb);
@@ -62,7 +80,8 @@ int runCompareCommand(const CompareOptions& o) {
     std::filesystem::create_directories(dir + "/" + name, ec);
     if (ec) throw Error("--out: cannot create directory '" + dir + "/" + name + "': " + ec.message());
     nlohmann::json summary = computeSummary(r->series);
-    summary["run"] = {{"engine", name},
+    summary["run"] = {{"engine", r == &ra ? engine_a : engine_b},
+                      {"carbody", carBodyModelName(r == &ra ? vehicle_a.carbody.model : l.vehicle.carbody.model)},
                       {"scenario", l.scenario.name},
                       {"speed_mph", l.scenario.speed_mph},
                       {"duration_s", l.scenario.duration_s},

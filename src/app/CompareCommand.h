@@ -14,7 +14,8 @@ namespace railcar::app {
 struct CompareOptions {
   ModelOptions model;
   IntegratorChoice integrator;
-  std::string engines = "closedform,simbody";   // REFERENCE,OTHER
+  std::string engines = "closedform,simbody";   // REFERENCE,OTHER (one engine with --reference-carbody)
+  std::string reference_carbody;                // car body of the reference run (docs/flexible.md)
   std::string out;                              // empty: out/compare-SCENARIO
   int top = 20;
   bool plot = false;

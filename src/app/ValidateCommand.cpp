@@ -63,13 +63,24 @@ CLI::App* addValidateCommand(CLI::App& app, ValidateOptions& o) {
                   "write DIR/validation.md, DIR/validation.json and DIR/figures/validation/*.png "
                   "(railcar validate --report docs/ writes docs/validation.md)");
   cmd->add_option("--jobs", o.jobs, "threads for the sweeps (default: all cores)");
+  cmd->add_option("--closedform-variant", o.closedform_variant,
+                  "equations of the closedform engine: paper | corrected (docs/crosscheck.md)")
+      ->check(CLI::IsMember({"paper", "corrected"}))
+      ->capture_default_str();
+  cmd->add_option("--carbody", o.carbody,
+                  "car-body model: rigid | torsional-two-mass | beam (simbody only, docs/flexible.md); "
+                  "default: the vehicle file's carbody.model")
+      ->check(CLI::IsMember({"rigid", "torsional-two-mass", "beam"}));
   cmd->add_flag("--json", o.json, "print JSON instead of the table");
   return cmd;
 }
 
 int runValidateCommand(const ValidateOptions& o) {
   const std::vector<std::string> engines = parseEngineList(o.engines);
-  const VehicleParameters vehicle = loadVehicle(resolveVehiclePath(o.vehicle));
+  EngineSettings settings;
+  settings.closedform_variant = parseVariant(o.closedform_variant, "--closedform-variant");
+  VehicleParameters vehicle = loadVehicle(resolveVehiclePath(o.vehicle));
+  if (!o.carbody.empty()) vehicle.carbody.model = parseCarBodyModel(o.carbody, "--carbody");
   const std::string dir = o.cases.empty() ? modelsDirectory() + "/validation" : o.cases;
   const auto cases = validation::loadCases(dir);
   const bool tty = isatty(STDERR_FILENO);
@@ -82,11 +93,11 @@ int runValidateCommand(const ValidateOptions& o) {
   int unexpected = 0;
   nlohmann::json all = nlohmann::json::array();
   for (const std::string& engine : engines) {
-    reports.push_back(validation::run(cases, vehicle, engine, IntegratorOptions{}, o.jobs,
+    reports.push_back(validation::run(cases, vehicle, engine, defaultIntegratorOptions(engine), o.jobs,
                                       [tty, engine](const std::string& what) {
                                         if (tty) std::cerr << "validate (" << engine << "): " << what << "\n";
                                       },
-                                      artifacts));
+                                      artifacts, settings));
     unexpected += reports.back().unexpected_failures();
     all.push_back(validation::reportJson(reports.back()));
     if (!o.json) std::cout << validation::formatReportTable(reports.back()) << "\n";

@@ -15,6 +15,8 @@ struct ValidateOptions {
   std::string report;                  // empty: no report; else DIR/validation.md, .json, figures
   bool json = false;
   int jobs = 0;
+  std::string closedform_variant = "paper";   // paper | corrected
+  std::string carbody;                 // empty: the vehicle file's carbody.model
 };
 
 /// Adds the subcommand to `app`; the options live in `options`.

@@ -37,9 +37,16 @@ std::array<double, generated::kNumInputs> packInputs(const RailInputs& in, bool 
 
 }  // namespace
 
+std::string ClosedFormModel::name() const {
+  return variant_ == ClosedFormVariant::Corrected ? "closedform-corrected" : "closedform";
+}
+
 ClosedFormModel::ClosedFormModel(const VehicleParameters& v, const Scenario& scenario,
                                  const ClosedFormOptions& options)
     : track_(scenario, v),
+      variant_(options.variant),
+      eq_(options.variant == ClosedFormVariant::Corrected ? &generated::kCorrectedEquations
+                                                          : &generated::kPaperEquations),
       coulomb_velocity_in_per_s_(v.damping.coulomb_regularization_velocity_in_per_s),
       channel_names_(channels::standardNames()) {
   const double g = v.gravity_in_per_s2;
@@ -83,6 +90,7 @@ ClosedFormModel::ClosedFormModel(const VehicleParameters& v, const Scenario& sce
   s.XM = v.output_points.roof_above_cg_in;
   s.XN = v.output_points.floor_below_cg_in;
   s.XL = v.output_points.end_from_cg_in;
+  s.hc = v.carbody.cg_above_rail_in;   // the corrected variant's exact kinematics need heights
 
   weight_on_coordinate_lb_.fill(0.0);
   weight_on_coordinate_lb_[Z1] = s.m1 * g;   // V_G = sum m_i g z_i (App. A)
@@ -150,11 +158,25 @@ void ClosedFormModel::buildElements(const VehicleParameters& v, DampingModel dam
                                     double speed_mph) {
   // Equivalent viscous coefficient of one wedge (C-1), shared by the engines.
   const auto& d = v.damping;
-  const double c_eq = wedgeEquivalentViscous_lb_s_per_in(v, speed_mph);
   const bool coulomb = damping == DampingModel::Coulomb;
-  vertical_c_ = coulomb ? 0.0 : c_eq;
-  const double c_vert = coulomb ? 0.0 : c_eq;
+  const bool wedge = damping == DampingModel::FrictionWedge;   // docs/damping.md (regularized here)
+  const double c_eq = coulomb || wedge ? 0.0 : wedgeEquivalentViscous_lb_s_per_in(v, speed_mph);
+  vertical_c_ = c_eq;
+  const double c_vert = c_eq;
   const double f_vert = coulomb ? d.wedge_friction_force_lb : 0.0;
+  // friction_wedge: stroke limits of one wedge (constant-damped) or per inch of compression
+  // (variable-damped); lateral: the mean static limit both ways (docs/damping.md D6)
+  StrokeForces wedge_const{0.0, 0.0}, wedge_slope{0.0, 0.0};
+  double wedge_lat = 0.0;
+  if (wedge) {
+    if (d.truck_type == TruckType::ConstantDamped) {
+      wedge_const = constantDampedForces(d);
+    } else {
+      const StrokeFactors kappa = wedgeStrokeFactors(d);
+      wedge_slope = {kappa.up * wedgeSpringRate_lb_per_in(d), kappa.down * wedgeSpringRate_lb_per_in(d)};
+    }
+    wedge_lat = d.lateral_to_vertical_ratio * staticWedgeForces(v).mean();
+  }
 
   elements_.clear();
   for (int k = 0; k < kNE; ++k) {
@@ -175,14 +197,18 @@ void ClosedFormModel::buildElements(const VehicleParameters& v, DampingModel dam
     } else if (starts("susp_")) {
       e.stiffness_lb_per_in = v.suspension.vertical_stiffness_lb_per_in;
       e.damping_lb_s_per_in = c_vert;        // C13..C20, one wedge per spring
-      e.coulomb_force_lb = f_vert;
+      e.coulomb_force_lb = f_vert + wedge_const.up_lb;
+      e.coulomb_down_force_lb = f_vert + wedge_const.down_lb;
+      e.coulomb_up_lb_per_in = wedge_slope.up_lb;
+      e.coulomb_down_lb_per_in = wedge_slope.down_lb;
     } else if (starts("bottom_")) {
       e.stiffness_lb_per_in = v.suspension.bottoming_stiffness_lb_per_in;
     } else if (starts("lat_")) {
       // each lateral element is a pair of springs/dampers (one per side frame)
       e.stiffness_lb_per_in = 2.0 * v.suspension.lateral_stiffness_lb_per_in;
       e.damping_lb_s_per_in = 2.0 * d.lateral_to_vertical_ratio * c_vert;
-      e.coulomb_force_lb = 2.0 * d.lateral_to_vertical_ratio * f_vert;
+      e.coulomb_force_lb = 2.0 * d.lateral_to_vertical_ratio * f_vert + 2.0 * wedge_lat;
+      e.coulomb_down_force_lb = e.coulomb_force_lb;
     } else if (starts("gib_")) {
       e.stiffness_lb_per_in = v.suspension.gib_stiffness_lb_per_in;
     } else if (starts("tracklat_")) {
@@ -216,7 +242,7 @@ int ClosedFormModel::elementIndex(const std::string& name) const {
 Eigen::Matrix<double, kN, kN> ClosedFormModel::massMatrix(
     const Eigen::Ref<const Eigen::VectorXd>& q) const {
   Eigen::Matrix<double, kN, kN, Eigen::RowMajor> M;
-  generated::massMatrix(q.data(), sym_, M.data());
+  eq_->massMatrix(q.data(), sym_, M.data());
   return M;
 }
 
@@ -232,7 +258,7 @@ void ClosedFormModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>
   if (frozen) ud.fill(0.0);
 
   static thread_local Eigen::Matrix<double, kNE, kN, Eigen::RowMajor> J;
-  generated::deflections(ev.q.data(), u.data(), ud.data(), sym_, ev.g.data(), J.data(),
+  eq_->deflections(ev.q.data(), u.data(), ud.data(), sym_, ev.g.data(), J.data(),
                          ev.g_input_rate.data());
   const Eigen::Matrix<double, kNE, 1> Jqd = J * ev.qd;
 
@@ -248,8 +274,13 @@ void ClosedFormModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>
     double fd = 0.0;
     if (damper_on_[k]) {   // (switched off only by the audit)
       if (e.damping_lb_s_per_in != 0.0) fd += e.damping_lb_s_per_in * ev.gdot[k];
-      if (e.coulomb_force_lb != 0.0)
-        fd += e.coulomb_force_lb * std::tanh(ev.gdot[k] / coulomb_velocity_in_per_s_);
+      if (e.coulomb_force_lb != 0.0 || e.coulomb_down_force_lb != 0.0 || e.coulomb_up_lb_per_in != 0.0 ||
+          e.coulomb_down_lb_per_in != 0.0) {   // SGNFUN, or the wedge's stroke limits (docs/damping.md)
+        const double compression = std::max(-gk, 0.0);
+        const double limit = ev.gdot[k] >= 0.0 ? e.coulomb_force_lb + e.coulomb_up_lb_per_in * compression
+                                               : e.coulomb_down_force_lb + e.coulomb_down_lb_per_in * compression;
+        fd += limit * std::tanh(ev.gdot[k] / coulomb_velocity_in_per_s_);
+      }
     }
     ev.spring_force_lb[k] = fs;
     ev.damper_force_lb[k] = fd;
@@ -265,9 +296,9 @@ void ClosedFormModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>
     for (int i = 0; i < kN; ++i) Qf[i] -= weight_on_coordinate_lb_[i];
 
   Eigen::Matrix<double, kN, kN, Eigen::RowMajor> M;
-  generated::massMatrix(ev.q.data(), sym_, M.data());
+  eq_->massMatrix(ev.q.data(), sym_, M.data());
   Eigen::Matrix<double, kN, 1> c;
-  generated::velocityTerms(ev.q.data(), ev.qd.data(), sym_, c.data());
+  eq_->velocityTerms(ev.q.data(), ev.qd.data(), sym_, c.data());
   Eigen::LDLT<Eigen::Matrix<double, kN, kN>> ldlt(M);
   ev.qdd = ldlt.solve(Qf - c);
 
@@ -280,9 +311,9 @@ void ClosedFormModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>
 Eigen::Matrix<double, kN, 1> ClosedFormModel::generalizedForces(const Evaluation& ev) const {
   // Q = M qdd + c; recomputed from the evaluation's accelerations.
   Eigen::Matrix<double, kN, kN, Eigen::RowMajor> M;
-  generated::massMatrix(ev.q.data(), sym_, M.data());
+  eq_->massMatrix(ev.q.data(), sym_, M.data());
   Eigen::Matrix<double, kN, 1> c;
-  generated::velocityTerms(ev.q.data(), ev.qd.data(), sym_, c.data());
+  eq_->velocityTerms(ev.q.data(), ev.qd.data(), sym_, c.data());
   return M * ev.qdd + c;
 }
 
@@ -312,7 +343,7 @@ Eigen::VectorXd ClosedFormModel::staticEquilibrium(const RailInputs& inputs) {
   auto residual = [&](const Eigen::VectorXd& q) {
     evaluate(0.0, q, zero, ev, &inputs);
     Eigen::Matrix<double, kN, kN, Eigen::RowMajor> M;
-    generated::massMatrix(q.data(), sym_, M.data());
+    eq_->massMatrix(q.data(), sym_, M.data());
     return Eigen::VectorXd(M * ev.qdd);
   };
   return solver::solveStaticEquilibrium(residual, kN, 1e-9 * weight_on_coordinate_lb_[Z1], "closedform");
@@ -332,7 +363,7 @@ void ClosedFormModel::channels(double t, const Eigen::VectorXd& y, std::vector<d
   // front/rear roof lateral, front/rear floor lateral)
   std::array<double, generated::kNumPoints> pos{}, conv{};
   Eigen::Matrix<double, generated::kNumPoints, kN, Eigen::RowMajor> JP;
-  generated::carbodyPoints(ev.q.data(), ev.qd.data(), sym_, pos.data(), JP.data(), conv.data());
+  eq_->carbodyPoints(ev.q.data(), ev.qd.data(), sym_, pos.data(), JP.data(), conv.data());
   const Eigen::Matrix<double, generated::kNumPoints, 1> acc =
       JP * ev.qdd + Eigen::Map<Eigen::Matrix<double, generated::kNumPoints, 1>>(conv.data());
   for (int k = 0; k < generated::kNumPoints; ++k) in.t5000_accel_in_per_s2[k] = acc[k];

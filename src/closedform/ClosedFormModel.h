@@ -21,6 +21,7 @@
 #include "scenario/Scenario.h"
 #include "scenario/TrackInput.h"
 #include "sim/Engine.h"
+#include "sim/EngineSettings.h"
 
 namespace railcar::closedform {
 
@@ -36,7 +37,12 @@ struct Element {
   ElementLaw law;
   double stiffness_lb_per_in;    // k (lb/rad... for angular springs: in*lb/rad)
   double damping_lb_s_per_in;    // c, viscous (0: none)
-  double coulomb_force_lb;       // F0, Coulomb (0: none)
+  double coulomb_force_lb;       // F0, Coulomb (0: none); the upstroke limit (gdot > 0)
+  // friction_wedge (docs/damping.md): F = F_lim tanh(gdot / v_eps), F_lim = coulomb_force_lb +
+  // up_per_in max(-g, 0) for gdot >= 0, coulomb_down_force_lb + down_per_in max(-g, 0) below
+  double coulomb_down_force_lb = 0.0;            // downstroke limit (= F0 for SGNFUN)
+  double coulomb_up_lb_per_in = 0.0;             // variable-damped: per inch of compression
+  double coulomb_down_lb_per_in = 0.0;
 };
 
 /// Everything computed at one (t, y): forces, accelerations, energies.
@@ -55,6 +61,7 @@ struct Evaluation {
 
 struct ClosedFormOptions {
   DampingModel damping;       // overrides the vehicle file's damping.model
+  ClosedFormVariant variant = ClosedFormVariant::Paper;
 };
 
 class ClosedFormModel : public Engine {
@@ -62,7 +69,9 @@ class ClosedFormModel : public Engine {
   ClosedFormModel(const VehicleParameters& vehicle, const Scenario& scenario,
                   const ClosedFormOptions& options);
 
-  std::string name() const override { return "closedform"; }
+  /// "closedform" (paper variant) or "closedform-corrected".
+  std::string name() const override;
+  ClosedFormVariant variant() const { return variant_; }
   int numCoordinates() const override { return kN; }
   int stateSize() const override { return 2 * kN + 2; }
   RailInputs railInputs(double t) const override { return track_.at(t); }
@@ -98,6 +107,8 @@ class ClosedFormModel : public Engine {
   void buildElements(const VehicleParameters& v, DampingModel damping, double speed_mph);
 
   TrackInput track_;
+  ClosedFormVariant variant_;
+  const generated::Equations* eq_;
   generated::PaperSymbols sym_{};
   std::vector<Element> elements_;
   std::array<double, kN> weight_on_coordinate_lb_{};   // m_i g on the z coordinates

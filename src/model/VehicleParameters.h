@@ -12,6 +12,21 @@
 
 namespace railcar {
 
+/// The car-body model (docs/flexible.md): the paper's rigid body, two halves joined at
+/// mid-length by torsional (and optionally vertical-bending) springs, or N rigid segments.
+enum class CarBodyModel { Rigid, TorsionalTwoMass, Beam };
+
+/// Flexibility of the car body (docs/flexible.md); read and validated whatever the model,
+/// used by torsional-two-mass and beam only (Simbody engine only).
+struct CarBodyFlexibilityParameters {
+  double mass_length_in;                     // L: the mass is uniform over this length, centred on the CG
+  double torsional_rigidity_lb_in2;          // GJ of the body section
+  bool vertical_bending;                     // true: vertical-bending joints too (else rigid in bending)
+  double vertical_bending_rigidity_lb_in2;   // EI about the lateral axis
+  double damping_ratio;                      // of the first free-body torsion / bending mode
+  int segments;                              // N of the beam model (torsional-two-mass: 2)
+};
+
 struct CarBodyParameters {
   double weight_lb;                   // W1, loaded car body (App. C-4)
   double roll_inertia_lb_in_s2;       // I_y1, about the longitudinal axis (C-4)
@@ -19,7 +34,18 @@ struct CarBodyParameters {
   double yaw_inertia_lb_in_s2;        // I_z1, about the vertical axis (C-4)
   double cg_above_centerplate_in;     // r1 = R1 (C-4; listing R1=72.5)
   double cg_above_rail_in;            // C-4 (documentation and output heights only)
+  CarBodyModel model = CarBodyModel::Rigid;    // carbody.model
+  CarBodyFlexibilityParameters flexibility{};  // carbody.flexibility
+  /// Number of rigid segments of the model (1, 2 or flexibility.segments).
+  int numSegments() const {
+    return model == CarBodyModel::Rigid ? 1 : model == CarBodyModel::TorsionalTwoMass ? 2 : flexibility.segments;
+  }
 };
+
+/// "rigid", "torsional-two-mass", "beam" (the vehicle file's keywords).
+inline const char* carBodyModelName(CarBodyModel m) {
+  return m == CarBodyModel::Rigid ? "rigid" : m == CarBodyModel::TorsionalTwoMass ? "torsional-two-mass" : "beam";
+}
 
 struct BolsterParameters {
   double weight_lb;                         // W2 = W3 (C-4)
@@ -70,11 +96,30 @@ struct SuspensionParameters {
   double pitch_stiffness_in_lb_per_rad;     // KP24 = KP35 (C-4)
 };
 
-enum class DampingModel { Viscous, Coulomb };
+/// viscous: C-1 equivalent viscous; coulomb: symmetric F0 tanh(v/v_eps) (SGNFUN);
+/// friction_wedge: the wedge element of docs/damping.md (up/down-stroke limits from the
+/// wedge geometry; stick-slip in Simbody, regularized in the closed form).
+enum class DampingModel { Viscous, Coulomb, FrictionWedge };
+
+/// constant_damped: control springs, friction independent of bolster travel;
+/// variable_damped: wedges on load springs, friction proportional to spring compression.
+enum class TruckType { ConstantDamped, VariableDamped };
 
 struct DampingParameters {
   DampingModel model;                        // equivalent viscous (C-1) or Coulomb (SGNFUN)
-  double wedge_friction_force_lb;            // F per damper (C-1: 1655/0.65 = 2546 lb)
+  TruckType truck_type;                      // docs/damping.md
+  /// F per damper (C-1: 1655/0.65 = 2546 lb); computed from the C-1 free body by the
+  /// loader when the file says c1_free_body.
+  double wedge_friction_force_lb;
+  double wedge_angle_deg;                    // theta, C-1 (35 deg)
+  double slope_friction_coefficient;         // mu1, shoe on bolster slope, C-1 (0.5)
+  double column_friction_coefficient;        // mu2, shoe on column wear plate, C-1 (0.37)
+  double wedge_spring_force_lb;              // P on one shoe, C-1 (3220 lb)
+  double wedge_spring_deflection_in;         // spring deflection at which P acts (C-1 2.29 in)
+  double upstroke_energy_fraction;           // section 2.7, C-1 (0.65)
+  double stick_slip_stiffness_lb_per_in;     // bristle stiffness k_b (docs/damping.md)
+  double stick_slip_damping_lb_s_per_in;     // bristle damping c_b (docs/damping.md)
+  double stick_slip_breakaway_fraction;      // beta: elastic below beta * limit (docs/damping.md)
   double equivalent_amplitude_in;            // A in C-1 (3.0 in)
   /// f in C = 4F/(pi*omega*A): <= 0 means "the rail-joint passing frequency V/RL"
   /// of the scenario (C-1: "f approximately equal to the frequency of excitation").

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "output/Channels.h"
 #include "scenario/Scenario.h"
 
 namespace railcar {
@@ -16,6 +17,10 @@ class Engine {
 
   /// Number of generalized coordinates n (27 for the paper's model).
   virtual int numCoordinates() const = 0;
+
+  /// Names of the n coordinates, units in the names: the paper's q1..q27, then the engine's
+  /// own (a flexible car body's joint angles, docs/flexible.md).
+  virtual std::vector<std::string> coordinateNames() const { return channels::coordinateNames(); }
 
   /// Size of the integrated state y = [q; qdot; extra], where the extra entries
   /// accumulate energy bookkeeping (dissipated energy, work of the inputs).

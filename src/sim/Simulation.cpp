@@ -15,10 +15,37 @@ const std::vector<std::string>& engineNames() {
   return names;
 }
 
+double defaultRelativeTolerance(const std::string& engine_name) {
+  return engine_name == "simbody" ? 1.0e-5 : 1.0e-7;
+}
+
+IntegratorOptions defaultIntegratorOptions(const std::string& engine_name) {
+  IntegratorOptions o;
+  o.relative_tolerance = defaultRelativeTolerance(engine_name);
+  o.absolute_tolerance = 1e-2 * o.relative_tolerance;
+  return o;
+}
+
+const char* variantName(ClosedFormVariant v) {
+  return v == ClosedFormVariant::Corrected ? "corrected" : "paper";
+}
+
+ClosedFormVariant parseVariant(const std::string& text, const std::string& what) {
+  if (text == "paper") return ClosedFormVariant::Paper;
+  if (text == "corrected") return ClosedFormVariant::Corrected;
+  throw Error(what + ": expected paper or corrected, got '" + text + "'");
+}
+
 std::unique_ptr<Engine> makeEngine(const std::string& engine_name, const VehicleParameters& vehicle,
-                                   const Scenario& scenario) {
+                                   const Scenario& scenario, const EngineSettings& settings) {
   if (engine_name == "closedform") {
-    closedform::ClosedFormOptions options{vehicle.damping.model};
+    // the paper's equations know the rigid car body only (docs/flexible.md)
+    if (vehicle.carbody.model != CarBodyModel::Rigid)
+      throw InputError(vehicle.source_file, "carbody.model",
+                       std::string("the closedform engine models the rigid car body only, got ") +
+                           carBodyModelName(vehicle.carbody.model) +
+                           " (use --engine simbody, or --carbody rigid)");
+    closedform::ClosedFormOptions options{vehicle.damping.model, settings.closedform_variant};
     return std::make_unique<closedform::ClosedFormModel>(vehicle, scenario, options);
   }
   if (engine_name == "simbody") {

@@ -9,6 +9,7 @@
 #include "output/TimeSeries.h"
 #include "scenario/Scenario.h"
 #include "sim/Engine.h"
+#include "sim/EngineSettings.h"
 
 namespace railcar {
 
@@ -31,14 +32,22 @@ struct RunResult {
   double wall_time_s = 0.0;
 };
 
+/// The engine's default dopri5 relative tolerance, the cheapest that meets the 0.1%
+/// headline-output accuracy on the rocking, bounce and Coulomb cases (docs/performance.md):
+/// 1e-7 for the closed form (its cost hardly depends on it), 1e-5 for Simbody.
+double defaultRelativeTolerance(const std::string& engine_name);
+/// IntegratorOptions{} with the engine's default tolerances (absolute = relative / 100).
+IntegratorOptions defaultIntegratorOptions(const std::string& engine_name);
+
 /// Names makeEngine() accepts: "closedform" (the paper's equations, src/closedform/) and
 /// "simbody" (the Simbody multibody model, src/simbody/).
 const std::vector<std::string>& engineNames();
 
-/// Builds the engine named `engine_name` ("closedform") for a vehicle and scenario.
-/// Throws railcar::Error for an unknown engine.
+/// Builds the engine named `engine_name` ("closedform" or "simbody") for a vehicle and
+/// scenario; `settings` chooses the closed-form variant. Throws railcar::Error for an unknown
+/// engine.
 std::unique_ptr<Engine> makeEngine(const std::string& engine_name, const VehicleParameters& vehicle,
-                                   const Scenario& scenario);
+                                   const Scenario& scenario, const EngineSettings& settings = {});
 
 /// Integrates from the scenario's initial equilibrium to scenario.duration_s and
 /// samples every scenario.output_interval_s. Throws railcar::Error if the run

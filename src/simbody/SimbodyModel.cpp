@@ -14,11 +14,13 @@
 #include "simbody/forces/Coupler.h"
 #include "simbody/forces/FreightCushion.h"
 #include "simbody/forces/FrictionWedge.h"
+#include "simbody/forces/StickSlipWedge.h"
 #include "simbody/forces/GibClearance.h"
 #include "simbody/forces/LateralSuspensionSpring.h"
 #include "simbody/forces/SideBearing.h"
 #include "simbody/forces/SuspensionSpringGroup.h"
 #include "simbody/forces/TrackSpring.h"
+#include "simbody/forces/SegmentJointSpring.h"
 
 namespace railcar::simbody {
 
@@ -69,6 +71,16 @@ SimbodyModel::SimbodyModel(const VehicleParameters& v, const Scenario& scenario,
       inputs_(std::make_shared<InputSource>(TrackInput(scenario, v))),
       channel_names_(channels::standardNames()) {
   build(v, scenario, options.damping);
+  if (layout_.numSegments() > 1) {   // the flexible car body's own channels (docs/flexible.md)
+    for (const std::string& c : layout_.jointCoordinateNames()) channel_names_.push_back(c);
+    channel_names_.push_back("carbody_twist_deg");
+    for (int k = 0; k < layout_.numSegments(); ++k) {
+      const std::string seg = "carbody_seg" + std::to_string(k) + "_";
+      for (const char* c : {"lateral_in", "vertical_in", "roll_deg", "pitch_deg", "yaw_deg", "vertical_accel_g",
+                            "roof_lateral_accel_g", "floor_lateral_accel_g"})
+        channel_names_.push_back(seg + c);
+    }
+  }
 }
 
 int SimbodyModel::numBodies() const {
@@ -98,7 +110,10 @@ void SimbodyModel::build(const VehicleParameters& v, const Scenario& scenario, D
             (v.carbody.weight_lb + v.freight.weight_lb) / (4.0 * v.centerplate.stiffness_lb_per_in);
 
   // ---- bodies: inertias about the Simbody axes X (lateral: pitch), Y (roll), Z (yaw)
-  const Body::Rigid carbody(MassProperties(v.carbodyMass(), Vec3(0),
+  layout_ = railcar::simbody::carBodyLayout(v);   // docs/flexible.md; one segment when rigid
+  const bool flexible = layout_.numSegments() > 1;
+  n_ = kN + layout_.numJointCoordinates();
+  const Body::Rigid carbody(flexible ? layout_.segments[0].massProperties() : MassProperties(v.carbodyMass(), Vec3(0),
       Inertia(v.carbody.pitch_inertia_lb_in_s2, v.carbody.roll_inertia_lb_in_s2, v.carbody.yaw_inertia_lb_in_s2)));
   const Body::Rigid bolster(MassProperties(v.bolsterMass(), Vec3(0),
       Inertia(v.bolster.pitch_inertia_lb_in_s2, v.bolster.roll_inertia_lb_in_s2, v.bolster.yaw_inertia_lb_in_s2)));
@@ -119,6 +134,9 @@ void SimbodyModel::build(const VehicleParameters& v, const Scenario& scenario, D
   car_roll_ = MobilizedBody::Pin(car_yaw_, Transform(z_to_y), Body::Massless(), Transform(z_to_y));
   car_slide_ = MobilizedBody::Slider(car_roll_, Transform(x_to_y), Body::Massless(), Transform(x_to_y));
   car_ = MobilizedBody::Pin(car_slide_, Transform(z_to_x), carbody, Transform(z_to_x));
+  if (flexible) segments_.build(matter_, car_, layout_);
+  // the segment carrying each car-body point (car_ for the rigid body)
+  auto carAt = [&](const Vec3& p) -> const MobilizedBody& { return carBodySegment(layout_.segmentAt(p[1])); };
   plate_on_bolster_ = Vec3(0, 0, r2);
   for (int i = 0; i < 2; ++i) {
     const double y = i == 0 ? d1 : -d1;
@@ -147,10 +165,28 @@ void SimbodyModel::build(const VehicleParameters& v, const Scenario& scenario, D
   // ---- damping of the friction wedges (C-1; the one shared coefficient formula)
   const bool coulomb = damping == DampingModel::Coulomb;
   const auto& dp = v.damping;
-  c_vertical_ = coulomb ? 0.0 : wedgeEquivalentViscous_lb_s_per_in(v, scenario.speed_mph);
+  c_vertical_ = damping != DampingModel::Viscous ? 0.0 : wedgeEquivalentViscous_lb_s_per_in(v, scenario.speed_mph);
   const double f_vertical = coulomb ? dp.wedge_friction_force_lb : 0.0;
   const auto law = coulomb ? FrictionWedge::Law::Coulomb : FrictionWedge::Law::Viscous;
   const double veps = dp.coulomb_regularization_velocity_in_per_s;
+  // friction_wedge: stick-slip wedges (docs/damping.md), limits from the wedge geometry
+  const bool stick_slip = damping == DampingModel::FrictionWedge;
+  const StickSlipLaw bristle{dp.stick_slip_stiffness_lb_per_in, dp.stick_slip_damping_lb_s_per_in,
+                             dp.stick_slip_breakaway_fraction};
+  StickSlipWedge::Limits vertical_limits, lateral_limits;
+  if (stick_slip) {
+    if (dp.truck_type == TruckType::ConstantDamped) {
+      const StrokeForces F = constantDampedForces(dp);
+      vertical_limits.up_lb = F.up_lb;
+      vertical_limits.down_lb = F.down_lb;
+    } else {
+      const StrokeFactors kappa = wedgeStrokeFactors(dp);
+      vertical_limits.up_lb_per_in = kappa.up * wedgeSpringRate_lb_per_in(dp);
+      vertical_limits.down_lb_per_in = kappa.down * wedgeSpringRate_lb_per_in(dp);
+    }
+    // lateral: the mean stroke limit at the static state, both ways (docs/damping.md D6)
+    lateral_limits.up_lb = lateral_limits.down_lb = dp.lateral_to_vertical_ratio * staticWedgeForces(v).mean();
+  }
 
   // ---- force elements (names as the closed-form engine's, docs/model.md)
   const char* const kSide[2] = {"left", "right"};
@@ -158,13 +194,13 @@ void SimbodyModel::build(const VehicleParameters& v, const Scenario& scenario, D
   const auto up = UnitVec3(0, 0, 1);
   for (int i = 0; i < 2; ++i) {
     const std::string end = kEnd[i];
-    add<CenterPlate>("cp_" + end, car_, plate_on_carbody_[i], bolster_[i], plate_on_bolster_,
+    add<CenterPlate>("cp_" + end, carAt(plate_on_carbody_[i]), plate_on_carbody_[i], bolster_[i], plate_on_bolster_,
                      v.centerplate.radius_in, v.centerplate.stiffness_lb_per_in,
                      v.centerplate.contact == ContactLaw::CompressionOnly, "cp_" + end + "_left",
                      "cp_" + end + "_right");
     for (int s = 0; s < 2; ++s) {
       const Vec3 lat = fromPaper(kSideSign[s] * v.side_bearing.lateral_offset_in, 0, 0);
-      add<SideBearing>("sb_" + end + "_" + kSide[s], car_, plate_on_carbody_[i] + lat, bolster_[i],
+      add<SideBearing>("sb_" + end + "_" + kSide[s], carAt(plate_on_carbody_[i]), plate_on_carbody_[i] + lat, bolster_[i],
                        plate_on_bolster_ + lat, gap_in_, v.side_bearing.stiffness_lb_per_in);
     }
     for (int s = 0; s < 2; ++s) {
@@ -184,13 +220,19 @@ void SimbodyModel::build(const VehicleParameters& v, const Scenario& scenario, D
         const Vec3 on_bolster = lat + Vec3(0, sy * v.bolster.spring_longitudinal_offset_in, 0);
         const Vec3 on_truck = lat + Vec3(0, sy * v.truck.spring_longitudinal_offset_in, r4);
         // vertical wedge with its spring (truck-fixed vertical axis)
-        add<FrictionWedge>("wedge_" + tag + "_" + fa, PointPair(truck_[i], on_truck, bolster_[i], on_bolster, truck_[i], up),
-                           law, c_vertical_, f_vertical, veps);
+        const PointPair vertical(truck_[i], on_truck, bolster_[i], on_bolster, truck_[i], up);
+        if (stick_slip)
+          add<StickSlipWedge>("wedge_" + tag + "_" + fa, vertical, forces_, bristle, vertical_limits);
+        else
+          add<FrictionWedge>("wedge_" + tag + "_" + fa, vertical, law, c_vertical_, f_vertical, veps);
         // lateral spring and lateral wedge (track's lateral axis)
         const PointPair lateral(truck_[i], on_truck, bolster_[i], on_bolster, ground, paperLateral());
         add<LateralSuspensionSpring>("lat_" + tag + "_" + fa, lateral, v.suspension.lateral_stiffness_lb_per_in);
-        add<FrictionWedge>("wedge_lat_" + tag + "_" + fa, lateral, law, dp.lateral_to_vertical_ratio * c_vertical_,
-                           dp.lateral_to_vertical_ratio * f_vertical, veps);
+        if (stick_slip)
+          add<StickSlipWedge>("wedge_lat_" + tag + "_" + fa, lateral, forces_, bristle, lateral_limits);
+        else
+          add<FrictionWedge>("wedge_lat_" + tag + "_" + fa, lateral, law, dp.lateral_to_vertical_ratio * c_vertical_,
+                             dp.lateral_to_vertical_ratio * f_vertical, veps);
       }
       add<GibClearance>("gib_" + tag, bolster_[i], plate_on_bolster_, truck_[i], Vec3(0),
                         s == 0 ? GibClearance::Side::Left : GibClearance::Side::Right,
@@ -217,10 +259,14 @@ void SimbodyModel::build(const VehicleParameters& v, const Scenario& scenario, D
                        rail, input, v.track.lateral_stiffness_lb_per_in, inputs_);
     }
   }
-  add<FreightCushion>("freight", car_, freight_on_carbody, freight_, v.freight.cushion_stiffness_lb_per_in,
+  add<FreightCushion>("freight", carAt(freight_on_carbody), freight_on_carbody, freight_, v.freight.cushion_stiffness_lb_per_in,
                       v.freight.cushion_damping_lb_s_per_in);
   add<Coupler>("coupler", car_, Vec3(0, 0, carbody_cg_z_in_), v.coupler.stiffness_lb_per_in,
                v.coupler.damping_lb_s_per_in, inputs_);
+  for (SegmentJointSpring* e : segments_.createSprings(layout_)) {   // flexible car body only
+    element_forces_.push_back(Force::Custom(forces_, e));
+    elements_.push_back(e);
+  }
 
   // ---- the free-length configuration: every q = 0
   system_.realizeTopology();
@@ -313,12 +359,18 @@ void SimbodyModel::setPaperState(double t, const Eigen::Ref<const Eigen::VectorX
       bolster_[i].setOneU(s, k, thd_rel[k]);
     }
   }
+  // flexible car body: the joint angles follow the 27 (docs/flexible.md)
+  for (int c = 0; c < n_ - kN; ++c) segments_.set(s, c, q[kN + c], qd[kN + c]);
 }
 
 void SimbodyModel::paperState(Eigen::VectorXd& q, Eigen::VectorXd& qd) const {
   const State& s = state_;
-  q.setZero(kN);
-  qd.setZero(kN);
+  q.setZero(n_);
+  qd.setZero(n_);
+  for (int c = 0; c < n_ - kN; ++c) {
+    q[kN + c] = segments_.q(s, c);
+    qd[kN + c] = segments_.u(s, c);
+  }
   const Vec3 thC(car_.getOneQ(s, 0), car_roll_.getOneQ(s, 0), car_yaw_.getOneQ(s, 0));
   const Vec3 thdC(car_.getOneU(s, 0), car_roll_.getOneU(s, 0), car_yaw_.getOneU(s, 0));
   const Vec3 pC = toPaper(car_.getBodyOriginLocation(s) - Vec3(0, 0, carbody_cg_z_in_));
@@ -355,7 +407,8 @@ void SimbodyModel::paperState(Eigen::VectorXd& q, Eigen::VectorXd& qd) const {
 void SimbodyModel::paperAccelerations(const Eigen::Ref<const Eigen::VectorXd>& qd,
                                       Eigen::VectorXd& qdd) const {
   const State& s = state_;
-  qdd.setZero(kN);
+  qdd.setZero(n_);
+  for (int c = 0; c < n_ - kN; ++c) qdd[kN + c] = segments_.udot(s, c);
   const Vec3 aC = toPaper(car_.getBodyOriginAcceleration(s));
   for (int k = 0; k < 3; ++k) qdd[X1 + k] = aC[k];
   storeAngles(Vec3(car_.getOneUDot(s, 0), car_roll_.getOneUDot(s, 0), car_yaw_.getOneUDot(s, 0)), qdd, PSI1);
@@ -395,7 +448,14 @@ double SimbodyModel::potentialEnergy() const {
   double V = 0.0;
   for (const Element* e : elements_) V += e->last().potential_energy_in_lb;
   // gravity, relative to the free-length positions (V_G = sum W_i dz_i, App. A)
-  V += weights_lb_[0] * (car_.getBodyOriginLocation(state_)[2] - carbody_cg_z_in_);
+  if (layout_.numSegments() == 1) {
+    V += weights_lb_[0] * (car_.getBodyOriginLocation(state_)[2] - carbody_cg_z_in_);
+  } else {   // each segment's weight at its CG (all at the body's CG height at rest)
+    for (int k = 0; k < layout_.numSegments(); ++k)
+      V += layout_.segments[k].mass_lb_s2_per_in * gravity_in_per_s2_ *
+           (carBodySegment(k).findStationLocationInGround(state_, Vec3(0, layout_.segments[k].cg_y_in, 0))[2] -
+            carbody_cg_z_in_);
+  }
   for (int i = 0; i < 2; ++i) {
     V += weights_lb_[1 + i] * (bolster_[i].getBodyOriginLocation(state_)[2] - bolster_cg_z_in_);
     V += weights_lb_[3 + i] * truck_z_[i].getOneQ(state_, 0);
@@ -426,18 +486,26 @@ const DeflectionReport& SimbodyModel::deflection(const std::string& name) const 
 
 Eigen::VectorXd SimbodyModel::stateAtRest(const Eigen::VectorXd& q) const {
   Eigen::VectorXd y = Eigen::VectorXd::Zero(stateSize());
-  y.head(kN) = q.head(kN);
+  y.head(n_) = q.head(n_);
   return y;
 }
 
+// The stick-slip wedges' Z from y's tail (absent: 0, the unloaded bristles; docs/damping.md).
+void SimbodyModel::setZ(const Eigen::VectorXd& y) {
+  const int nz = state_.getNZ();
+  for (int i = 0; i < nz; ++i) state_.updZ()[i] = y.size() > 2 * n_ + 2 + i ? y[2 * n_ + 2 + i] : 0.0;
+}
+
 void SimbodyModel::derivative(double t, const Eigen::VectorXd& y, Eigen::VectorXd& ydot) {
-  const Eigen::VectorXd q = y.head(kN), qd = y.segment(kN, kN);
+  const Eigen::VectorXd q = y.head(n_), qd = y.segment(n_, n_);
+  setZ(y);
   const Eigen::VectorXd qdd = accelerations(t, q, qd);
   ydot.resize(stateSize());
-  ydot.head(kN) = qd;
-  ydot.segment(kN, kN) = qdd;
-  ydot[2 * kN] = dissipatedPower();
-  ydot[2 * kN + 1] = inputPower();
+  ydot.head(n_) = qd;
+  ydot.segment(n_, n_) = qdd;
+  ydot[2 * n_] = dissipatedPower();
+  ydot[2 * n_ + 1] = inputPower();
+  for (int i = 0; i < state_.getNZ(); ++i) ydot[2 * n_ + 2 + i] = state_.getZDot()[i];
   if (!ydot.allFinite())
     throw Error("simbody: the state derivative is not finite at t = " + std::to_string(t) +
                 " s (the run diverged)");
@@ -450,16 +518,17 @@ Eigen::VectorXd SimbodyModel::staticEquilibrium(const RailInputs& inputs) {
     ~Unfreeze() { m->unfreezeInputs(); }
   } unfreeze{this};
   freezeInputs(inputs);
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(kN);
+  if (state_.getNZ() > 0) state_.updZ() = 0;   // unloaded stick-slip wedges (docs/damping.md)
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n_);
   auto residual = [&](const Eigen::VectorXd& q) {
     accelerations(0.0, q, zero);
     Vector Mudot;
     matter_.multiplyByM(state_, state_.getUDot(), Mudot);
-    Eigen::VectorXd r(kN);
-    for (int i = 0; i < kN; ++i) r[i] = Mudot[i];
+    Eigen::VectorXd r(n_);
+    for (int i = 0; i < n_; ++i) r[i] = Mudot[i];
     return r;
   };
-  return solver::solveStaticEquilibrium(residual, kN, 1e-9 * weights_lb_[0], "simbody");
+  return solver::solveStaticEquilibrium(residual, n_, 1e-9 * weights_lb_[0], "simbody");
 }
 
 Eigen::VectorXd SimbodyModel::accelerationsAt(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
@@ -502,7 +571,8 @@ void SimbodyModel::setForceGroupEnabled(const std::string& group, bool enabled) 
 }
 
 void SimbodyModel::channels(double t, const Eigen::VectorXd& y, std::vector<double>& out) {
-  const Eigen::VectorXd q = y.head(kN), qd = y.segment(kN, kN);
+  const Eigen::VectorXd q = y.head(n_), qd = y.segment(n_, n_);
+  setZ(y);
   const Eigen::VectorXd qdd = accelerations(t, q, qd);
   channels::ChannelInputs in;
   for (int i = 0; i < kN; ++i) in.q[i] = q[i];
@@ -522,18 +592,60 @@ void SimbodyModel::channels(double t, const Eigen::VectorXd& y, std::vector<doub
   in.travel_to_solid_in = travel_to_solid_in_;
   // T5000 points: vertical (z) at the ends, lateral (paper x) at roof and floor, exact
   for (int k = 0; k < 6; ++k) {
-    const Vec3 a = toPaper(car_.findStationAccelerationInGround(state_, t5000_points_[k]));
+    const MobilizedBody& body = carBodySegment(layout_.segmentAt(t5000_points_[k][1]));   // its segment
+    const Vec3 a = toPaper(body.findStationAccelerationInGround(state_, t5000_points_[k]));
     in.t5000_accel_in_per_s2[k] = k < 2 ? a[2] : a[0];
   }
-  const Vec3 a_cg = toPaper(car_.getBodyOriginAcceleration(state_));
+  Vec3 a_cg = toPaper(car_.getBodyOriginAcceleration(state_));
+  if (layout_.numSegments() > 1) {   // the whole body's CG: mass-weighted mean of the segments' CGs
+    a_cg = Vec3(0);
+    for (int k = 0; k < layout_.numSegments(); ++k)
+      a_cg += layout_.segments[k].mass_lb_s2_per_in / (weights_lb_[0] / gravity_in_per_s2_) *
+              toPaper(carBodySegment(k).findStationAccelerationInGround(state_, Vec3(0, layout_.segments[k].cg_y_in, 0)));
+  }
   in.cg_lateral_accel_in_per_s2 = a_cg[0];
   in.cg_vertical_accel_in_per_s2 = a_cg[2];
   in.freight_accel_in_per_s2 = {qdd[X6], qdd[Y6], qdd[Z6]};
   in.kinetic_energy_in_lb = kineticEnergy();
   in.potential_energy_in_lb = potentialEnergy();
-  in.dissipated_energy_in_lb = y.size() > 2 * kN ? y[2 * kN] : 0.0;
-  in.input_work_in_lb = y.size() > 2 * kN + 1 ? y[2 * kN + 1] : 0.0;
+  in.dissipated_energy_in_lb = y.size() > 2 * n_ ? y[2 * n_] : 0.0;
+  in.input_work_in_lb = y.size() > 2 * n_ + 1 ? y[2 * n_ + 1] : 0.0;
   channels::assembleChannels(in, out);
+  if (layout_.numSegments() > 1) flexibleChannels(t, y, out);
+}
+
+std::vector<std::string> SimbodyModel::coordinateNames() const {
+  std::vector<std::string> names = channels::coordinateNames();
+  for (const std::string& c : layout_.jointCoordinateNames()) names.push_back(c);
+  return names;
+}
+
+void SimbodyModel::flexibleChannels(double, const Eigen::VectorXd& y, std::vector<double>& out) {
+  // after channels(): the state is realized to Acceleration (docs/flexible.md "Channels")
+  const double deg = 180.0 / Pi, g = units::kGravity_in_per_s2;   // g as the standard channels
+  double twist = 0.0;
+  for (int c = 0; c < n_ - kN; ++c) {
+    out.push_back(y[kN + c] * deg);
+    if (segments_.isTorsion(c)) twist += y[kN + c];
+  }
+  out.push_back(twist * deg);
+  for (int k = 0; k < layout_.numSegments(); ++k) {
+    const MobilizedBody& b = carBodySegment(k);
+    const double yk = layout_.segments[k].cg_y_in;
+    const Vec3 p = toPaper(b.findStationLocationInGround(state_, Vec3(0, yk, 0)) - Vec3(0, yk, carbody_cg_z_in_));
+    // the segment's angles as the car body's: body-fixed Z-Y-X (yaw, roll, pitch), paper signs
+    const Vec3 zyx = b.getBodyRotation(state_).convertThreeAxesRotationToThreeAngles(BodyRotationSequence, ZAxis,
+                                                                                     YAxis, XAxis);
+    const Vec3 paper = anglesToPaper(Vec3(zyx[2], zyx[1], zyx[0]));   // (psi, phi, alpha)
+    out.push_back(p[0]);
+    out.push_back(p[2]);
+    out.push_back(paper[0] * deg);
+    out.push_back(paper[1] * deg);
+    out.push_back(paper[2] * deg);
+    out.push_back(toPaper(b.findStationAccelerationInGround(state_, Vec3(0, yk, 0)))[2] / g);
+    out.push_back(toPaper(b.findStationAccelerationInGround(state_, t5000_points_[2] + Vec3(0, yk - t5000_points_[2][1], 0)))[0] / g);
+    out.push_back(toPaper(b.findStationAccelerationInGround(state_, t5000_points_[4] + Vec3(0, yk - t5000_points_[4][1], 0)))[0] / g);
+  }
 }
 
 }  // namespace railcar::simbody

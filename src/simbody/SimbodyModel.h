@@ -28,6 +28,7 @@
 #include "model/VehicleParameters.h"
 #include "scenario/Scenario.h"
 #include "sim/Engine.h"
+#include "simbody/CarBody.h"
 #include "simbody/forces/Element.h"
 
 namespace railcar::simbody {
@@ -46,8 +47,11 @@ class SimbodyModel : public Engine {
   SimbodyModel& operator=(const SimbodyModel&) = delete;
 
   std::string name() const override { return "simbody"; }
-  int numCoordinates() const override { return kN; }
-  int stateSize() const override { return 2 * kN + 2; }
+  /// 27, plus the joint coordinates of a flexible car body (docs/flexible.md).
+  int numCoordinates() const override { return n_; }
+  /// y = [q; qdot; dissipated; input work; Z], Z: the stick-slip wedges' states (docs/damping.md)
+  int stateSize() const override { return 2 * n_ + 2 + state_.getNZ(); }
+  std::vector<std::string> coordinateNames() const override;
   RailInputs railInputs(double t) const override { return inputs_->track().at(t); }
   Eigen::VectorXd staticEquilibrium(const RailInputs& inputs) override;
   Eigen::VectorXd stateAtRest(const Eigen::VectorXd& q) const override;
@@ -69,6 +73,9 @@ class SimbodyModel : public Engine {
   /// Sets the working state from the paper's coordinates and rates at time t (not realized).
   void setPaperState(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
                      const Eigen::Ref<const Eigen::VectorXd>& qd);
+  /// Sets the working state's Z (the stick-slip wedges' bristle deflections, docs/damping.md)
+  /// from the tail of an engine state y (entries 2n+2...; missing entries: 0).
+  void setZ(const Eigen::VectorXd& y);
   /// Paper coordinates and rates of the working state (Stage::Velocity).
   void paperState(Eigen::VectorXd& q, Eigen::VectorXd& qd) const;
   /// Paper accelerations of the working state (Stage::Acceleration), given its paper rates.
@@ -87,6 +94,9 @@ class SimbodyModel : public Engine {
   double inputPower() const;
 
   const std::vector<const Element*>& elements() const { return elements_; }
+  /// The car body's segments (docs/flexible.md); one segment (car_) for the rigid body.
+  const CarBodyLayout& carBodyLayout() const { return layout_; }
+  const SimTK::MobilizedBody& carBodySegment(int k) const { return k == 0 ? car_ : segments_.segment(k); }
   /// The deflection report named `name` from the last force evaluation (throws if unknown).
   const DeflectionReport& deflection(const std::string& name) const;
   double freeLengthGap_in() const { return gap_in_; }
@@ -125,6 +135,12 @@ class SimbodyModel : public Engine {
   double gap_in_ = 0.0;
   double c_vertical_ = 0.0;
   double gravity_in_per_s2_ = 0.0;
+
+  // flexible car body (docs/flexible.md): segments 1..N-1 hang from car_ (segment 0)
+  CarBodyLayout layout_;
+  CarBodySegments segments_;
+  int n_ = kN;                          // coordinates: 27 + joint coordinates
+  void flexibleChannels(double t, const Eigen::VectorXd& y, std::vector<double>& out);
 
   std::vector<std::string> channel_names_;
   long evaluations_ = 0;

@@ -114,7 +114,7 @@ std::vector<Case> loadCases(const std::string& directory) {
 
 Report run(const std::vector<Case>& cases, const VehicleParameters& vehicle, const std::string& engine,
            const IntegratorOptions& integrator, int jobs, const Progress& progress,
-           const std::string& artifacts) {
+           const std::string& artifacts, const EngineSettings& settings) {
   Report report;
   report.engine = engine;
   for (const Case& c : cases) {
@@ -127,6 +127,7 @@ Report run(const std::vector<Case>& cases, const VehicleParameters& vehicle, con
       if (progress) progress(c.name + ": sweep " + c.critical_speed_search_mph + " mph");
       analysis::SweepOptions so;
       so.engine = engine;
+      so.engine_settings = settings;
       so.integrator = integrator;
       so.jobs = jobs;
       const auto speeds = analysis::parseSpeeds(c.critical_speed_search_mph, "critical_speed_search_mph");
@@ -141,7 +142,7 @@ Report run(const std::vector<Case>& cases, const VehicleParameters& vehicle, con
     const double speed = c.speed_mph ? *c.speed_mph : *critical;
     applyScenarioOverrides(scenario, speed, std::nullopt, "", vehicle);
     if (progress) progress(c.name + ": run at " + fmt(speed) + " mph");
-    auto e = makeEngine(engine, vehicle, scenario);
+    auto e = makeEngine(engine, vehicle, scenario, settings);
     const RunResult r = simulate(*e, scenario, integrator);
     const nlohmann::json summary = computeSummary(r.series);
     if (!artifacts.empty()) {
@@ -150,7 +151,10 @@ Report run(const std::vector<Case>& cases, const VehicleParameters& vehicle, con
       nlohmann::json doc = summary;
       doc["run"] = {{"engine", engine}, {"scenario", scenario.name}, {"speed_mph", speed},
                     {"duration_s", scenario.duration_s}, {"freight_location", scenario.freight.name},
-                    {"damping", vehicle.damping.model == DampingModel::Coulomb ? "coulomb" : "viscous"}};
+                    {"damping", vehicle.damping.model == DampingModel::Coulomb         ? "coulomb"
+                                : vehicle.damping.model == DampingModel::FrictionWedge ? "friction_wedge"
+                                                                                       : "viscous"},
+                    {"carbody", carBodyModelName(vehicle.carbody.model)}};
       writeTimeSeriesCsv(r.series, dir + "/timeseries.csv");
       writeTextFileAtomically(dir + "/summary.json", doc.dump(2) + "\n");
     }

@@ -76,7 +76,7 @@ using Progress = std::function<void(const std::string& what)>;
 /// (timeseries.csv, summary.json, and sweep.json when the case runs a sweep).
 Report run(const std::vector<Case>& cases, const VehicleParameters& vehicle, const std::string& engine,
            const IntegratorOptions& integrator, int jobs, const Progress& progress = {},
-           const std::string& artifacts = "");
+           const std::string& artifacts = "", const EngineSettings& settings = {});
 
 nlohmann::json reportJson(const Report& report);
 std::string formatReportTable(const Report& report);

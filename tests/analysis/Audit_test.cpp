@@ -52,6 +52,33 @@ TEST(Audit, SimbodyAgainstThePaperFindsTheFirstOrderRollTerms) {
   EXPECT_NEAR(dof(r10, "carbody_roll").rel_diff, roll.rel_diff, 0.05 * roll.rel_diff);
 }
 
+/// The corrected variant adds exactly the second-order kinematic terms whose products with
+/// the preloads are first order (docs/crosscheck.md): its linearization about the static
+/// equilibrium is Simbody's, to round-off.
+TEST(Audit, SimbodyAgainstTheCorrectedVariantAgreesToFirstOrder) {
+  auto c = test_support::loadShipped("bounce");   // freight at the CG
+  EngineSettings corrected;
+  corrected.closedform_variant = ClosedFormVariant::Corrected;
+  auto model = makeEngine("closedform", c.vehicle, c.scenario, corrected);
+  auto exact = makeEngine("simbody", c.vehicle, c.scenario);
+  EXPECT_EQ(model->name(), "closedform-corrected");
+  AuditOptions o{8, 1e-6, 1};
+  o.first_order = true;   // the odd part of the responses: the linearized difference
+  const AuditResult lin = runAudit(*model, *exact, o);
+  EXPECT_LT(lin.max_rel_diff, 1e-6);   // measured 5.7e-8 (third-order terms and round-off)
+  // the plain responses differ by second-order terms only: proportional to the amplitude
+  // (measured max 2.8e-4 at 1e-6, carbody_roll, through the center plates)
+  const AuditResult r6 = runAudit(*model, *exact, AuditOptions{8, 1e-6, 1});
+  const AuditResult r7 = runAudit(*model, *exact, AuditOptions{8, 1e-7, 1});
+  EXPECT_LT(r6.max_rel_diff, 1e-3);
+  EXPECT_NEAR(r6.max_rel_diff / r7.max_rel_diff, 10.0, 0.5);
+  // against the paper's variant the same audit keeps the first-order differences
+  auto paper = makeEngine("closedform", c.vehicle, c.scenario);
+  const AuditResult p = runAudit(*paper, *exact, o);
+  EXPECT_GT(dof(p, "carbody_roll").rel_diff, 1e-2);
+  EXPECT_GT(dof(p, "carbody_lateral").rel_diff, 1e-2);
+}
+
 TEST(Audit, CommandPrintsTheContractKeys) {
   const auto r = railcar::test::runRailcar("audit --states 3 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -62,6 +89,9 @@ TEST(Audit, CommandPrintsTheContractKeys) {
   const auto bad = railcar::test::runRailcar("audit --engines closedform");
   EXPECT_NE(bad.exit_code, 0);
   EXPECT_EQ(bad.err, "railcar: error: --engines: expected REFERENCE,OTHER (two engines), got 'closedform'\n");
+  const auto variant = railcar::test::runRailcar("audit --closedform-variant exact");
+  EXPECT_NE(variant.exit_code, 0);
+  EXPECT_NE(variant.err.find("--closedform-variant"), std::string::npos) << variant.err;
 }
 
 }  // namespace

@@ -97,7 +97,11 @@ TEST(ClosedFormStatic, SideBearingClearanceIsTheStaticGap) {
 /// the code generator independent of sympy).
 TEST(ClosedFormLagrange, VelocityTermsMatchFiniteDifferencesOfKineticEnergy) {
   Fixture f = load("rocking");
-  ClosedFormModel m = makeModel(f);
+  for (const ClosedFormVariant variant : {ClosedFormVariant::Paper, ClosedFormVariant::Corrected}) {
+  SCOPED_TRACE(variantName(variant));
+  ClosedFormModel m(f.vehicle, f.scenario, {f.vehicle.damping.model, variant});
+  const generated::Equations& eq =
+      variant == ClosedFormVariant::Paper ? generated::kPaperEquations : generated::kCorrectedEquations;
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> U(-1.0, 1.0);
   for (int trial = 0; trial < 5; ++trial) {
@@ -123,11 +127,12 @@ TEST(ClosedFormLagrange, VelocityTermsMatchFiniteDifferencesOfKineticEnergy) {
       dE_dq[j] = (energy(qp) - energy(qm)) / (2 * h);
     }
     Eigen::Matrix<double, kN, 1> c;
-    generated::velocityTerms(q.data(), qd.data(), m.symbols(), c.data());
+    eq.velocityTerms(q.data(), qd.data(), m.symbols(), c.data());
     const Eigen::VectorXd lhs = dp_dt - dE_dq;
     const Eigen::VectorXd rhs = m.massMatrix(q) * qdd + c;
     EXPECT_LT((lhs - rhs).lpNorm<Eigen::Infinity>(), 1e-6 * rhs.lpNorm<Eigen::Infinity>())
         << "trial " << trial;
+  }
   }
 }
 

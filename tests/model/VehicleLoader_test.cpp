@@ -30,7 +30,13 @@ TEST(VehicleLoader, ShippedBoxcarLoads) {
   EXPECT_DOUBLE_EQ(v.suspension.travel_to_solid_in, 3.6875);
   EXPECT_DOUBLE_EQ(v.suspension.gib_stiffness_lb_per_in, 1332000.0);
   EXPECT_EQ(v.damping.model, DampingModel::Viscous);
-  EXPECT_DOUBLE_EQ(v.damping.wedge_friction_force_lb, 2546.0);
+  EXPECT_DOUBLE_EQ(v.damping.wedge_friction_force_lb, 2546.0);   // C-1's printed F
+  EXPECT_EQ(v.damping.truck_type, TruckType::ConstantDamped);
+  EXPECT_DOUBLE_EQ(v.damping.wedge_angle_deg, 35.0);
+  EXPECT_DOUBLE_EQ(v.damping.slope_friction_coefficient, 0.5);
+  EXPECT_DOUBLE_EQ(v.damping.column_friction_coefficient, 0.37);
+  EXPECT_DOUBLE_EQ(v.damping.wedge_spring_force_lb, 3220.0);
+  EXPECT_DOUBLE_EQ(v.damping.upstroke_energy_fraction, 0.65);
   EXPECT_EQ(v.damping.equivalent_frequency_hz, 0.0);  // rail_joint_passing
   EXPECT_DOUBLE_EQ(v.damping.coulomb_regularization_velocity_in_per_s, 0.1);
   EXPECT_DOUBLE_EQ(v.track.rail_length_in, 468.0);
@@ -128,7 +134,7 @@ TEST_F(BadVehicle, UnknownKey) {
             message("carbody.wieght_lb",
                     "unknown key (expected one of: weight_lb, roll_inertia_lb_in_s2, "
                     "pitch_inertia_lb_in_s2, yaw_inertia_lb_in_s2, cg_above_centerplate_in, "
-                    "cg_above_rail_in)"));
+                    "cg_above_rail_in, model, flexibility)"));
   EXPECT_EQ(errorOf(shipped_ + "color: red\n"),
             message("color",
                     "unknown key (expected one of: schema, name, gravity_in_per_s2, carbody, "
@@ -223,7 +229,7 @@ TEST_F(BadVehicle, ImpossibleGeometry) {
 
 TEST_F(BadVehicle, Damping) {
   EXPECT_EQ(errorOfEdit("model: viscous", "model: linear"),
-            message("damping.model", "expected one of: viscous, coulomb; got \"linear\""));
+            message("damping.model", "expected one of: viscous, coulomb, friction_wedge; got \"linear\""));
   EXPECT_EQ(errorOfEdit("contact: two_sided", "contact: glued"),
             message("centerplate.contact", "expected one of: two_sided, compression_only; got \"glued\""));
   EXPECT_EQ(errorOfEdit("wheel_contact: two_sided", "wheel_contact: 1"),
@@ -243,6 +249,52 @@ TEST_F(BadVehicle, Damping) {
   EXPECT_DOUBLE_EQ(v.damping.equivalent_frequency_hz, 2.5);
 }
 
+TEST_F(BadVehicle, FrictionWedge) {
+  EXPECT_EQ(errorOfEdit("truck_type: constant_damped", "truck_type: ride_control"),
+            message("damping.truck_type",
+                    "expected one of: constant_damped, variable_damped; got \"ride_control\""));
+  EXPECT_EQ(errorOfEdit("wedge_friction_force_lb: 2546", "wedge_friction_force_lb: c1"),
+            message("damping.wedge_friction_force_lb", "expected a positive number (lb) or c1_free_body, got \"c1\""));
+  EXPECT_EQ(errorOfEdit("wedge_friction_force_lb: 2546", "wedge_friction_force_lb: -5"),
+            message("damping.wedge_friction_force_lb", "expected a positive number (lb) or c1_free_body, got -5"));
+  EXPECT_EQ(errorOfEdit("wedge_angle_deg: 35", "wedge_angle_deg: 90"),
+            message("damping.wedge_angle_deg", "expected an angle between 0 and 90 deg (exclusive), got 90"));
+  EXPECT_EQ(errorOfEdit("wedge_angle_deg: 35", "wedge_angle_deg: 0"),
+            message("damping.wedge_angle_deg", "expected a positive number (deg), got 0"));
+  EXPECT_EQ(errorOfEdit("slope_friction_coefficient: 0.5", "slope_friction_coefficient: -0.5"),
+            message("damping.slope_friction_coefficient", "expected a number >= 0, got -0.5"));
+  EXPECT_EQ(errorOfEdit("column_friction_coefficient: 0.37", "column_friction_coefficient: high"),
+            message("damping.column_friction_coefficient", "expected a number >= 0, got \"high\""));
+  EXPECT_EQ(errorOfEdit("wedge_spring_force_lb: 3220", "wedge_spring_force_lb: 0"),
+            message("damping.wedge_spring_force_lb", "expected a positive number (lb), got 0"));
+  EXPECT_EQ(errorOfEdit("wedge_spring_deflection_in: 2.29", ""),
+            message("damping.wedge_spring_deflection_in", "missing required key"));
+  EXPECT_EQ(errorOfEdit("upstroke_energy_fraction: 0.65", "upstroke_energy_fraction: 65"),
+            message("damping.upstroke_energy_fraction", "expected a fraction between 0 and 1 (exclusive), got 65"));
+  EXPECT_EQ(errorOfEdit("stick_slip_stiffness_lb_per_in: 100000", "stick_slip_stiffness_lb_per_in: 0"),
+            message("damping.stick_slip_stiffness_lb_per_in", "expected a positive number (lb/in), got 0"));
+  EXPECT_EQ(errorOfEdit("stick_slip_damping_lb_s_per_in: 200", "stick_slip_damping_lb_s_per_in: -1"),
+            message("damping.stick_slip_damping_lb_s_per_in", "expected a number >= 0 (lb*s/in), got -1"));
+  EXPECT_EQ(errorOfEdit("stick_slip_breakaway_fraction: 0.95", "stick_slip_breakaway_fraction: 1"),
+            message("damping.stick_slip_breakaway_fraction",
+                    "expected a fraction between 0 and 1 (exclusive), got 1"));
+  // a wedge that self-locks (theta = 10 deg with mu2 = 0.1: no upstroke equilibrium)
+  EXPECT_EQ(errorOf(test::replaced(test::replaced(shipped_, "wedge_angle_deg: 35", "wedge_angle_deg: 10"),
+                                   "column_friction_coefficient: 0.37", "column_friction_coefficient: 0.1")),
+            message("damping.wedge_angle_deg",
+                    "the wedge (theta = 10 deg, slope_friction_coefficient = 0.5, column_friction_coefficient = "
+                    "0.1) self-locks or leaves the column (docs/damping.md \"Wedge free body\")"));
+
+  test::writeText(path_, test::replaced(test::replaced(shipped_, "model: viscous", "model: friction_wedge"),
+                                        "truck_type: constant_damped", "truck_type: variable_damped"));
+  const VehicleParameters v = loadVehicle(path_);
+  EXPECT_EQ(v.damping.model, DampingModel::FrictionWedge);
+  EXPECT_EQ(v.damping.truck_type, TruckType::VariableDamped);
+  // c1_free_body: C-1's F = F_u / 0.65 computed from the wedge's free body (1654.99 / 0.65)
+  test::writeText(path_, test::replaced(shipped_, "wedge_friction_force_lb: 2546", "wedge_friction_force_lb: c1_free_body"));
+  EXPECT_NEAR(loadVehicle(path_).damping.wedge_friction_force_lb, 2546.13, 0.005);
+}
+
 TEST_F(BadVehicle, UnknownKeyIsReportedBeforeLaterErrors) {
   // The typo is reported, not the "missing required key" it causes.
   EXPECT_EQ(errorOfEdit("axle_spacing_in: 68", "axle_spacing: 68"),
@@ -255,6 +307,44 @@ TEST_F(BadVehicle, UnknownKeyIsReportedBeforeLaterErrors) {
   EXPECT_EQ(errorOf(test::replaced(test::replaced(shipped_, "weight_lb: 1150", "weight_lb: -1"),
                                    "weight_lb: 7300", "weight_lb: -2")),
             message("bolster.weight_lb", "expected a positive number (lb), got -1"));
+}
+
+// The car-body model and its flexibility block (docs/flexible.md).
+TEST_F(BadVehicle, CarBodyFlexibility) {
+  EXPECT_EQ(loadVehicle(kBoxcar).carbody.model, CarBodyModel::Rigid);   // the paper's, the default
+  EXPECT_EQ(loadVehicle(kBoxcar).carbody.numSegments(), 1);
+  EXPECT_EQ(errorOfEdit("model: rigid", "model: elastic"),
+            message("carbody.model", "expected one of: rigid, torsional-two-mass, beam; got \"elastic\""));
+  test::writeText(path_, test::replaced(shipped_, "model: rigid", "model: beam"));
+  const VehicleParameters beam = loadVehicle(path_);
+  EXPECT_EQ(beam.carbody.model, CarBodyModel::Beam);
+  EXPECT_EQ(beam.carbody.numSegments(), 4);
+  EXPECT_DOUBLE_EQ(beam.carbody.flexibility.torsional_rigidity_lb_in2, 1.89e12);
+  EXPECT_TRUE(beam.carbody.flexibility.vertical_bending);
+  EXPECT_EQ(errorOfEdit("segments: 4", "segments: 2.5"),
+            message("carbody.flexibility.segments", "expected a whole number from 2 to 40, got 2.5"));
+  EXPECT_EQ(errorOfEdit("segments: 4", "segments: 1"),
+            message("carbody.flexibility.segments", "expected a whole number from 2 to 40, got 1"));
+  EXPECT_EQ(errorOfEdit("segments: 4", "segments: -3"),
+            message("carbody.flexibility.segments", "expected a positive number, got -3"));
+  EXPECT_EQ(errorOfEdit("damping_ratio: 0.02", "damping_ratio: 1.5"),
+            message("carbody.flexibility.damping_ratio",
+                    "expected a number >= 0 and < 1 (a fraction of critical damping), got 1.5"));
+  EXPECT_EQ(errorOfEdit("vertical_bending: flexible", "vertical_bending: yes"),
+            message("carbody.flexibility.vertical_bending", "expected one of: flexible, rigid; got \"yes\""));
+  EXPECT_EQ(errorOfEdit("torsional_rigidity_lb_in2: 1.89e12", "torsional_rigidity_lb_in2: 0"),
+            message("carbody.flexibility.torsional_rigidity_lb_in2", "expected a positive number (lb*in^2), got 0"));
+  EXPECT_EQ(errorOfEdit("    segments: 4", "    # segments: 4"),
+            message("carbody.flexibility.segments", "missing required key"));
+  // a uniform mass over a longer body would exceed the pitch/yaw inertias; the plates must lie on it
+  EXPECT_EQ(errorOfEdit("mass_length_in: 606", "mass_length_in: 662.4"),
+            message("carbody.flexibility.mass_length_in",
+                    "expected a number <= sqrt(12 min(pitch, yaw inertia) / mass) = 607.8 (a uniform "
+                    "mass over a longer body has more pitch or yaw inertia than the car body), got 662.4"));
+  EXPECT_EQ(errorOfEdit("mass_length_in: 606", "mass_length_in: 400"),
+            message("carbody.flexibility.mass_length_in",
+                    "expected a number > track.truck_center_distance_in = 474 (the center plates must lie "
+                    "on the body), got 400"));
 }
 
 }  // namespace

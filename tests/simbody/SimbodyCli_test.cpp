@@ -33,12 +33,22 @@ TEST(SimbodyCli, StaticAgreesWithTheClosedForm) {
 
 TEST(SimbodyCli, RunWritesTheStandardOutputs) {
   const auto dir = std::filesystem::temp_directory_path() / ("railcar_simbody_run_" + std::to_string(::getpid()));
-  const Result r = run("run --engine simbody --duration-s 0.2 --quiet --out " + dir.string());
+  const Result r = run("run --duration-s 0.2 --quiet --out " + dir.string());   // simbody: the default engine
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(std::filesystem::exists(dir / "timeseries.csv"));
   std::ifstream f(dir / "summary.json");
   const auto j = nlohmann::json::parse(f);
   EXPECT_EQ(j["run"]["engine"], "simbody");
+  EXPECT_EQ(j["run"]["rtol"], 1e-5);   // the Simbody engine's default tolerance (docs/performance.md)
+  std::filesystem::remove_all(dir);
+  // the corrected closed form names itself in the outputs, at the closed form's tolerance
+  const Result c = run("run --engine closedform --closedform-variant corrected --duration-s 0.2 --quiet --out " +
+                       dir.string());
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  std::ifstream fc(dir / "summary.json");
+  const auto jc = nlohmann::json::parse(fc);
+  EXPECT_EQ(jc["run"]["engine"], "closedform-corrected");
+  EXPECT_EQ(jc["run"]["rtol"], 1e-7);
   std::filesystem::remove_all(dir);
 }
 

@@ -57,6 +57,7 @@ struct PaperSymbols {
   double XM;
   double XN;
   double XL;
+  double hc;
 };
 
 /// Element names (in the order of g, J) and the paper's symbol for each.
@@ -64,16 +65,26 @@ extern const char* const kElementNames[kNumElements];
 extern const char* const kElementPaperSymbols[kNumElements];
 extern const char* const kPointNames[kNumPoints];
 
-/// M(q) = d2E/dqd2 (n x n).
-void massMatrix(const double* q, const PaperSymbols& p, double* M);
-/// c(q, qd) = (d/dq dE/dqd) qd - dE/dq, so that M qdd + c = Q.
-void velocityTerms(const double* q, const double* qd, const PaperSymbols& p, double* c);
-/// Deflection g_e(q, u) of every element, its Jacobian dg_e/dq (kNumElements x n)
-/// and its explicit rate from the inputs, dg_e/du * ud.
-void deflections(const double* q, const double* u, const double* ud, const PaperSymbols& p,
-                 double* g, double* J, double* g_input_rate);
-/// Car-body points (T5000): position, Jacobian (kNumPoints x n) and (dJ/dt) qd.
-void carbodyPoints(const double* q, const double* qd, const PaperSymbols& p,
-                   double* position, double* J, double* convective);
+/// One variant of the equations (the same elements and points in the same order).
+struct Equations {
+  const char* variant;   // "paper" | "corrected"
+  /// M(q) = d2E/dqd2 (n x n).
+  void (*massMatrix)(const double* q, const PaperSymbols& p, double* M);
+  /// c(q, qd) = (d/dq dE/dqd) qd - dE/dq, so that M qdd + c = Q.
+  void (*velocityTerms)(const double* q, const double* qd, const PaperSymbols& p, double* c);
+  /// Deflection g_e(q, u) of every element, its Jacobian dg_e/dq (kNumElements x n)
+  /// and its explicit rate from the inputs, dg_e/du * ud.
+  void (*deflections)(const double* q, const double* u, const double* ud, const PaperSymbols& p,
+                      double* g, double* J, double* g_input_rate);
+  /// Car-body points (T5000): position, Jacobian (kNumPoints x n) and (dJ/dt) qd.
+  void (*carbodyPoints)(const double* q, const double* qd, const PaperSymbols& p,
+                        double* position, double* J, double* convective);
+};
+
+/// The paper's energies (App. A), PaperEquations.cpp.
+extern const Equations kPaperEquations;
+/// The paper's plus the second-order terms of the exact kinematics, CorrectedEquations.cpp
+/// (docs/crosscheck.md).
+extern const Equations kCorrectedEquations;
 
 }  // namespace railcar::closedform::generated
