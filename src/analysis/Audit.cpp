@@ -14,9 +14,8 @@ namespace railcar::analysis {
 
 namespace {
 
-std::string dofName(std::size_t i) {
-  std::string n = channels::coordinateNames()[i];
-  return n.substr(0, n.rfind('_'));   // drop the unit suffix: the audit compares accelerations
+std::string dofName(const std::string& coordinate) {
+  return coordinate.substr(0, coordinate.rfind('_'));   // drop the unit: the audit compares accelerations
 }
 
 /// Perturbation responses of one engine: a(q0 + dq, dqd) - a(q0, 0), for every state,
@@ -60,6 +59,7 @@ AuditResult runAudit(Engine& reference, Engine& other, const AuditOptions& o) {
                 "--amplitude must be a positive number");
   RAILCAR_CHECK(reference.numCoordinates() == other.numCoordinates(), "audit", "the engines have different coordinates");
   const int n = reference.numCoordinates();
+  const std::vector<std::string> names = reference.coordinateNames();
   std::mt19937 rng(o.seed);
   std::uniform_real_distribution<double> U(-1.0, 1.0);
   std::vector<Eigen::VectorXd> dq, dqd;
@@ -81,7 +81,7 @@ AuditResult runAudit(Engine& reference, Engine& other, const AuditOptions& o) {
   const auto& groups = forceGroups();
   for (int i = 0; i < n; ++i) {
     DofAudit d;
-    d.dof = dofName(i);
+    d.dof = dofName(names[i]);
     double diff = 0.0;
     for (int k = 0; k < o.states; ++k) {
       d.scale = std::max(d.scale, std::fabs(ra.full[k][i]));

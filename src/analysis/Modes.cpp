@@ -195,7 +195,7 @@ ModesResult computeModes(Engine& engine, const ModesOptions& o) {
   const int n = engine.numCoordinates();
   const std::vector<std::string> coord = engine.coordinateNames();   // 27, or more (docs/flexible.md)
   if (n != static_cast<int>(coord.size()))
-    throw Error("modes: engine '" + engine.name() + "' has " + std::to_string(n) + " coordinates; the modes need the paper's " +
+    throw Error("modes: engine '" + engine.name() + "' has " + std::to_string(n) + " coordinates but names " +
                 std::to_string(coord.size()));
   {
     const RailInputs in = engine.railInputs(0.0);

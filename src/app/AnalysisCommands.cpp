@@ -360,9 +360,14 @@ int AnalysisCommands::State::runModes() {
     opt.angle_length_in = *mo.angle_length_in;
   else
     opt.coordinate_scale_in = analysis::radiusOfGyrationScales(vehicle);
-  // a flexible car body's joint angles (docs/flexible.md): the car body's roll radius of gyration
-  while (!opt.coordinate_scale_in.empty() && int(opt.coordinate_scale_in.size()) < engine->numCoordinates())
-    opt.coordinate_scale_in.push_back(opt.coordinate_scale_in[3]);
+  // a flexible car body's joint angles (docs/flexible.md): the car body's roll radius of gyration for
+  // a twist, its pitch radius of gyration for a bending joint (the car body's q4 = psi1, q5 = phi1)
+  if (!opt.coordinate_scale_in.empty()) {
+    const std::vector<std::string> names = engine->coordinateNames();
+    const double roll_scale = opt.coordinate_scale_in[3], pitch_scale = opt.coordinate_scale_in[4];
+    for (std::size_t i = opt.coordinate_scale_in.size(); i < names.size(); ++i)
+      opt.coordinate_scale_in.push_back(names[i].find("_bending_") != std::string::npos ? pitch_scale : roll_scale);
+  }
   const analysis::ModesResult r = analysis::computeModes(*engine, opt);
   if (mo.json) {
     nlohmann::json j = analysis::modesJson(r);

@@ -39,6 +39,11 @@ CLI::App* addAuditCommand(CLI::App& app, AuditOptions& o) {
 int runAuditCommand(const AuditOptions& o) {
   const auto [a, b] = parseEnginePair(o.engines);
   const Loaded l = loadModel(o.model);
+  // the stick-slip wedges carry bristle states (Simbody Z) the audit's (q, qdot) do not set, and
+  // the closed form regularizes them differently (docs/damping.md D7): no like-for-like audit
+  if (l.vehicle.damping.model == DampingModel::FrictionWedge)
+    throw Error("--damping: the audit compares viscous or coulomb wedges; friction_wedge (stick-slip, with "
+                "internal bristle states) has no like-for-like acceleration audit");
   auto ref = makeEngine(a, l.vehicle, l.scenario, engineSettings(o.model));
   auto other = makeEngine(b, l.vehicle, l.scenario, engineSettings(o.model));
   analysis::AuditOptions ao;

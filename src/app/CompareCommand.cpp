@@ -47,28 +47,29 @@ int runCompareCommand(const CompareOptions& o) {
     vehicle_a.carbody.model = parseCarBodyModel(o.reference_carbody, "--reference-carbody");
   // run labels (and directories): the engine, with the car body when they differ
   const bool label_carbody = vehicle_a.carbody.model != l.vehicle.carbody.model;
-  // a corrected closed form is labelled as its engine names itself (closedform-corrected)
-  const bool corrected = engineSettings(o.model).closedform_variant == ClosedFormVariant::Corrected;
-  auto engineLabel = [corrected](const std::string& e) {
-    return e == "closedform" && corrected ? std::string("closedform-corrected") : e;
-  };
-  const std::string a = engineLabel(engine_a) + (label_carbody ? std::string("-") + carBodyModelName(vehicle_a.carbody.model) : "");
-  const std::string b = engineLabel(engine_b) + (label_carbody ? std::string("-") + carBodyModelName(l.vehicle.carbody.model) : "");
-  if (a == b) throw Error("--engines: expected REFERENCE,OTHER (two engines), got '" + o.engines + "'");
+  // both engines are built here (bad input fails before any run), each then runs on its own thread;
+  // the labels are the engines' own names (closedform-corrected for the corrected variant)
+  auto engine_ref = makeEngine(engine_a, vehicle_a, l.scenario, engineSettings(o.model));
+  auto engine_other = makeEngine(engine_b, l.vehicle, l.scenario, engineSettings(o.model));
+  const std::string a = engine_ref->name() + (label_carbody ? std::string("-") + carBodyModelName(vehicle_a.carbody.model) : "");
+  const std::string b = engine_other->name() + (label_carbody ? std::string("-") + carBodyModelName(l.vehicle.carbody.model) : "");
+  if (a == b)
+    throw Error(one_engine ? "--reference-carbody: the reference run's car body is the other run's too (" +
+                                 std::string(carBodyModelName(l.vehicle.carbody.model)) + "): give --carbody another one"
+                           : "--engines: expected REFERENCE,OTHER (two engines), got '" + o.engines + "'");
   // one engine per thread: independent systems (docs/analysis.md)
   RunResult ra, rb;
   std::exception_ptr ea, eb;
-  auto run = [&](const std::string& name, const VehicleParameters& vehicle, RunResult& r, std::exception_ptr& err) {
+  auto run = [&](Engine& engine, const std::string& name, RunResult& r, std::exception_ptr& err) {
     try {
-      auto engine = makeEngine(name, vehicle, l.scenario, engineSettings(o.model));
-      r = simulate(*engine, l.scenario, integratorOptions(o.integrator, name));   // each engine's default rtol
+      r = simulate(engine, l.scenario, integratorOptions(o.integrator, name));   // each engine's default rtol
     } catch (...) {
       err = std::current_exception();
     }
   };
   if (!o.quiet) std::cerr << "compare: running " << a << " and " << b << "\n";
-  std::thread other([&] { run(engine_b, l.vehicle, rb, eb); });
-  run(engine_a, vehicle_a, ra, ea);
+  std::thread other([&] { run(*engine_other, engine_b, rb, eb); });
+  run(*engine_ref, engine_a, ra, ea);
   other.join();
   if (ea) std::rethrow_exception(ea);
   if (eb) std::rethrow_exception(eb);
@@ -80,7 +81,7 @@ int runCompareCommand(const CompareOptions& o) {
     std::filesystem::create_directories(dir + "/" + name, ec);
     if (ec) throw Error("--out: cannot create directory '" + dir + "/" + name + "': " + ec.message());
     nlohmann::json summary = computeSummary(r->series);
-    summary["run"] = {{"engine", r == &ra ? engine_a : engine_b},
+    summary["run"] = {{"engine", r == &ra ? engine_ref->name() : engine_other->name()},
                       {"carbody", carBodyModelName(r == &ra ? vehicle_a.carbody.model : l.vehicle.carbody.model)},
                       {"scenario", l.scenario.name},
                       {"speed_mph", l.scenario.speed_mph},

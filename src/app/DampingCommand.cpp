@@ -87,7 +87,8 @@ int runDampingCommand(const DampingOptions& o) {
   } else if (o.speed_mph) {
     if (!(std::isfinite(*o.speed_mph) && *o.speed_mph > 0.0))
       throw Error("damping: --speed-mph must be > 0 (f = V/RL), got " + std::to_string(*o.speed_mph));
-    f_hz = *o.speed_mph * units::kInPerSecPerMph / v.track.rail_length_in;
+    v.damping.equivalent_frequency_hz = 0.0;   // f = V/RL of this speed (model/WedgeDamping.h)
+    f_hz = wedgeEquivalentFrequency_hz(v, *o.speed_mph);
   } else {
     throw Error("damping: give the frequency: --frequency-hz F (or --speed-mph V for f = V/RL)");
   }
@@ -116,7 +117,8 @@ int runDampingCommand(const DampingOptions& o) {
   s << "  equivalent viscous coefficient              " << std::setw(8) << j["equivalent_viscous_lb_s_per_in"].get<double>()
     << " lb s/in  (= " << j["equivalent_viscous_times_f_lb"].get<double>() << "/f)\n";
   s << std::setprecision(3) << "  upstroke share of the cycle energy           " << std::setw(8)
-    << j["upstroke_energy_fraction_geometry"].get<double>() << "  (wedge geometry; C-1 states 0.65)\n";
+    << j["upstroke_energy_fraction_geometry"].get<double>() << "  (wedge geometry; C-1 states "
+    << std::setprecision(2) << v.damping.upstroke_energy_fraction << ")\n";
   s << std::setprecision(1);
   s << "C-1's chain: F_u = " << j["c1_upstroke_friction_force_lb"].get<double>() << " lb (eqs 2-5), F = F_u / "
     << std::setprecision(2) << v.damping.upstroke_energy_fraction << std::setprecision(1) << " = " << j["c1_cycle_friction_force_lb"].get<double>()

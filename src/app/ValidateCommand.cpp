@@ -108,7 +108,9 @@ int runValidateCommand(const ValidateOptions& o) {
     std::error_code ec;
     std::filesystem::create_directories(o.report, ec);
     if (ec) throw Error("--report: cannot create directory '" + o.report + "': " + ec.message());
-    const auto figures = drawFigures(artifacts, o.report, cases, engines);
+    std::vector<std::string> labels;   // the engines' own names (the artifact folders)
+    for (const auto& r : reports) labels.push_back(r.engine);
+    const auto figures = drawFigures(artifacts, o.report, cases, labels);
     writeTextFileAtomically(o.report + "/validation.md", validation::reportMarkdown(reports, cases, figures));
     writeTextFileAtomically(o.report + "/validation.json", doc.dump(2) + "\n");
     std::filesystem::remove_all(artifacts, ec);

@@ -229,14 +229,9 @@ OutputPointParameters readOutputPoints(YamlMap& m) {
   return o;
 }
 
-/// Relations between values that no single range can express.
-void checkGeometry(const VehicleParameters& p) {
-  if (!(p.track.truck_center_distance_in > p.truck.axle_spacing_in))
-    throw InputError(p.source_file, "track.truck_center_distance_in",
-                     "expected a number > truck.axle_spacing_in = " +
-                         yaml::formatNumber(p.truck.axle_spacing_in) +
-                         " (the trucks would overlap), got " +
-                         yaml::formatNumber(p.track.truck_center_distance_in));
+}  // namespace
+
+void checkCarBodyFlexibility(const VehicleParameters& p) {
   // the segments of a flexible car body slice the body's mass uniformly over L (docs/flexible.md):
   // their inertias about their own CGs are positive only if m L^2/12 <= the pitch and yaw inertias
   const CarBodyFlexibilityParameters& flex = p.carbody.flexibility;
@@ -253,6 +248,20 @@ void checkGeometry(const VehicleParameters& p) {
                      "expected a number > track.truck_center_distance_in = " +
                          yaml::formatNumber(p.track.truck_center_distance_in) +
                          " (the center plates must lie on the body), got " + yaml::formatNumber(flex.mass_length_in));
+}
+
+namespace {
+
+/// Relations between values that no single range can express.
+void checkGeometry(const VehicleParameters& p) {
+  if (!(p.track.truck_center_distance_in > p.truck.axle_spacing_in))
+    throw InputError(p.source_file, "track.truck_center_distance_in",
+                     "expected a number > truck.axle_spacing_in = " +
+                         yaml::formatNumber(p.truck.axle_spacing_in) +
+                         " (the trucks would overlap), got " +
+                         yaml::formatNumber(p.track.truck_center_distance_in));
+  // a rigid car body does not use its flexibility block (checked again when --carbody selects one)
+  if (p.carbody.model != CarBodyModel::Rigid) checkCarBodyFlexibility(p);
   if (!(p.side_bearing.lateral_offset_in > p.centerplate.radius_in))
     throw InputError(p.source_file, "side_bearing.lateral_offset_in",
                      "expected a number > centerplate.radius_in = " +

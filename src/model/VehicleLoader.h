@@ -13,4 +13,10 @@ namespace railcar {
 /// first problem. Sets `source_file` to `path`.
 VehicleParameters loadVehicle(const std::string& path);
 
+/// The relations a flexible car body's segments need (docs/flexible.md): m L^2/12 within the
+/// pitch and yaw inertias, the center plates on the body. Throws railcar::InputError naming the
+/// file and carbody.flexibility.mass_length_in. Called by loadVehicle for a flexible
+/// carbody.model and by makeEngine when --carbody selects one.
+void checkCarBodyFlexibility(const VehicleParameters& p);
+
 }  // namespace railcar

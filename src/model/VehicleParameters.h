@@ -33,7 +33,7 @@ struct CarBodyParameters {
   double pitch_inertia_lb_in_s2;      // I_x1, about the lateral axis (C-4)
   double yaw_inertia_lb_in_s2;        // I_z1, about the vertical axis (C-4)
   double cg_above_centerplate_in;     // r1 = R1 (C-4; listing R1=72.5)
-  double cg_above_rail_in;            // C-4 (documentation and output heights only)
+  double cg_above_rail_in;            // C-4; places the Simbody bodies and the corrected variant's hc
   CarBodyModel model = CarBodyModel::Rigid;    // carbody.model
   CarBodyFlexibilityParameters flexibility{};  // carbody.flexibility
   /// Number of rigid segments of the model (1, 2 or flexibility.segments).

@@ -5,6 +5,7 @@
 
 #include "closedform/ClosedFormModel.h"
 #include "core/Error.h"
+#include "model/VehicleLoader.h"
 #include "simbody/SimbodyEngine.h"
 #include "solver/Integrators.h"
 
@@ -44,11 +45,12 @@ std::unique_ptr<Engine> makeEngine(const std::string& engine_name, const Vehicle
       throw InputError(vehicle.source_file, "carbody.model",
                        std::string("the closedform engine models the rigid car body only, got ") +
                            carBodyModelName(vehicle.carbody.model) +
-                           " (use --engine simbody, or --carbody rigid)");
+                           " (from the file or --carbody; use --engine simbody, or --carbody rigid)");
     closedform::ClosedFormOptions options{vehicle.damping.model, settings.closedform_variant};
     return std::make_unique<closedform::ClosedFormModel>(vehicle, scenario, options);
   }
   if (engine_name == "simbody") {
+    if (vehicle.carbody.model != CarBodyModel::Rigid) checkCarBodyFlexibility(vehicle);   // also after --carbody
     return simbody::makeSimbodyEngine(vehicle, scenario, vehicle.damping.model);
   }
   throw Error("--engine: unknown engine '" + engine_name + "' (expected: closedform, simbody)");

@@ -261,6 +261,8 @@ void SimbodyModel::build(const VehicleParameters& v, const Scenario& scenario, D
   }
   add<FreightCushion>("freight", carAt(freight_on_carbody), freight_on_carbody, freight_, v.freight.cushion_stiffness_lb_per_in,
                       v.freight.cushion_damping_lb_s_per_in);
+  // the coupler acts on the front segment (car_) at the body's CG station, which a flexible body's
+  // front segment carries rigidly (docs/flexible.md "Coordinates and channels"); KC = CC = 0 shipped
   add<Coupler>("coupler", car_, Vec3(0, 0, carbody_cg_z_in_), v.coupler.stiffness_lb_per_in,
                v.coupler.damping_lb_s_per_in, inputs_);
   for (SegmentJointSpring* e : segments_.createSprings(layout_)) {   // flexible car body only

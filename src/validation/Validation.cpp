@@ -116,7 +116,11 @@ Report run(const std::vector<Case>& cases, const VehicleParameters& vehicle, con
            const IntegratorOptions& integrator, int jobs, const Progress& progress,
            const std::string& artifacts, const EngineSettings& settings) {
   Report report;
-  report.engine = engine;
+  // the engine's own name labels the report and the artifact folders (closedform-corrected)
+  report.engine = cases.empty() ? engine
+                                : makeEngine(engine, vehicle, loadScenario(resolveScenarioPath(cases.front().scenario), vehicle),
+                                             settings)->name();
+  const std::string& label = report.engine;
   for (const Case& c : cases) {
     Scenario scenario = loadScenario(resolveScenarioPath(c.scenario), vehicle);
     applyScenarioOverrides(scenario, std::nullopt, c.duration_s, c.freight_location, vehicle);
@@ -134,8 +138,8 @@ Report run(const std::vector<Case>& cases, const VehicleParameters& vehicle, con
       const analysis::SweepResult sweep = analysis::runSweep(vehicle, scenario, speeds, so);
       critical = sweep.critical_speed_mph;
       if (!artifacts.empty()) {
-        std::filesystem::create_directories(artifacts + "/" + c.name + "-" + engine);
-        writeTextFileAtomically(artifacts + "/" + c.name + "-" + engine + "/sweep.json",
+        std::filesystem::create_directories(artifacts + "/" + c.name + "-" + label);
+        writeTextFileAtomically(artifacts + "/" + c.name + "-" + label + "/sweep.json",
                                 analysis::sweepJson(sweep).dump(2) + "\n");
       }
     }
@@ -146,10 +150,10 @@ Report run(const std::vector<Case>& cases, const VehicleParameters& vehicle, con
     const RunResult r = simulate(*e, scenario, integrator);
     const nlohmann::json summary = computeSummary(r.series);
     if (!artifacts.empty()) {
-      const std::string dir = artifacts + "/" + c.name + "-" + engine;
+      const std::string dir = artifacts + "/" + c.name + "-" + label;
       std::filesystem::create_directories(dir);
       nlohmann::json doc = summary;
-      doc["run"] = {{"engine", engine}, {"scenario", scenario.name}, {"speed_mph", speed},
+      doc["run"] = {{"engine", label}, {"scenario", scenario.name}, {"speed_mph", speed},
                     {"duration_s", scenario.duration_s}, {"freight_location", scenario.freight.name},
                     {"damping", vehicle.damping.model == DampingModel::Coulomb         ? "coulomb"
                                 : vehicle.damping.model == DampingModel::FrictionWedge ? "friction_wedge"

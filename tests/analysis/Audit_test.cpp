@@ -89,6 +89,10 @@ TEST(Audit, CommandPrintsTheContractKeys) {
   const auto bad = railcar::test::runRailcar("audit --engines closedform");
   EXPECT_NE(bad.exit_code, 0);
   EXPECT_EQ(bad.err, "railcar: error: --engines: expected REFERENCE,OTHER (two engines), got 'closedform'\n");
+  const auto wedge = railcar::test::runRailcar("audit --damping friction_wedge");
+  EXPECT_NE(wedge.exit_code, 0);
+  EXPECT_EQ(wedge.err, "railcar: error: --damping: the audit compares viscous or coulomb wedges; friction_wedge "
+                       "(stick-slip, with internal bristle states) has no like-for-like acceleration audit\n");
   const auto variant = railcar::test::runRailcar("audit --closedform-variant exact");
   EXPECT_NE(variant.exit_code, 0);
   EXPECT_NE(variant.err.find("--closedform-variant"), std::string::npos) << variant.err;

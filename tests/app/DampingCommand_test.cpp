@@ -2,6 +2,8 @@
 // keys, C = 172/f for the paper's wedge, the variable-damped truck, and bad options.
 #include <string>
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -38,7 +40,15 @@ TEST(DampingCommand, VariableDampedAndHumanReadable) {
   // static limits kappa P(c_s): P = 3220/2.29 * 2.5006 = 3516 lb
   EXPECT_NEAR(j["static_upstroke_friction_force_lb"].get<double>(), 2510, 1.0);
   EXPECT_NEAR(j["static_downstroke_friction_force_lb"].get<double>(), 881, 1.0);
-  EXPECT_LT(j["equivalent_viscous_lb_s_per_in"].get<double>(), 261.3);
+  // C f = 2 (F_up + F_down) / (2 pi^2 A) with the cycle-mean limits; the limits grow with the
+  // compression, whose cycle mean is the static one except where the spring passes its free length
+  // (A = 3 in > 2.50 in): within 2% of the static-limit value (measured 115.48 against 114.5)
+  const double A = j["amplitude_in"].get<double>();
+  const double static_cf = 2.0 * (j["static_upstroke_friction_force_lb"].get<double>() +
+                                  j["static_downstroke_friction_force_lb"].get<double>()) /
+                           (2.0 * M_PI * M_PI * A);
+  EXPECT_NEAR(j["equivalent_viscous_times_f_lb"].get<double>(), static_cf, 0.02 * static_cf);
+  EXPECT_GT(j["equivalent_viscous_times_f_lb"].get<double>(), static_cf);
   const Result text = run("damping --frequency-hz 1");
   ASSERT_EQ(text.exit_code, 0) << text.err;
   EXPECT_NE(text.out.find("equivalent viscous coefficient"), std::string::npos);

@@ -336,15 +336,18 @@ TEST_F(BadVehicle, CarBodyFlexibility) {
             message("carbody.flexibility.torsional_rigidity_lb_in2", "expected a positive number (lb*in^2), got 0"));
   EXPECT_EQ(errorOfEdit("    segments: 4", "    # segments: 4"),
             message("carbody.flexibility.segments", "missing required key"));
-  // a uniform mass over a longer body would exceed the pitch/yaw inertias; the plates must lie on it
-  EXPECT_EQ(errorOfEdit("mass_length_in: 606", "mass_length_in: 662.4"),
+  // a uniform mass over a longer body would exceed the pitch/yaw inertias; the plates must lie on it:
+  // relations of a flexible body only (a rigid car ignores its flexibility block)
+  const std::string beam_file = test::replaced(shipped_, "  model: rigid ", "  model: beam  ");
+  EXPECT_EQ(errorOf(test::replaced(beam_file, "mass_length_in: 606", "mass_length_in: 662.4")),
             message("carbody.flexibility.mass_length_in",
                     "expected a number <= sqrt(12 min(pitch, yaw inertia) / mass) = 607.8 (a uniform "
                     "mass over a longer body has more pitch or yaw inertia than the car body), got 662.4"));
-  EXPECT_EQ(errorOfEdit("mass_length_in: 606", "mass_length_in: 400"),
+  EXPECT_EQ(errorOf(test::replaced(beam_file, "mass_length_in: 606", "mass_length_in: 400")),
             message("carbody.flexibility.mass_length_in",
                     "expected a number > track.truck_center_distance_in = 474 (the center plates must lie "
                     "on the body), got 400"));
+  EXPECT_EQ(errorOfEdit("mass_length_in: 606", "mass_length_in: 400"), "loaded");   // rigid: not used
 }
 
 }  // namespace

@@ -30,7 +30,8 @@ TEST(CorrectedVariant, StaticEquilibriaAgreeWithSimbody) {
   // second order (the paper's variant leans 0.39 deg against Simbody's 0.52 deg)
   const RailInputs start = sb.railInputs(0.0);
   const Eigen::VectorXd ts = sb.staticEquilibrium(start), tc = cf.staticEquilibrium(start);
-  EXPECT_NEAR(tc[3], ts[3], 0.01 * std::fabs(ts[3])) << "roll psi1, rad";
+  constexpr int kRollPsi1 = 3;   // q4 = psi1 (docs/model.md coordinates)
+  EXPECT_NEAR(tc[kRollPsi1], ts[kRollPsi1], 0.01 * std::fabs(ts[kRollPsi1])) << "roll psi1, rad";
   EXPECT_LT((ts - tc).lpNorm<Eigen::Infinity>(), 1e-3);
 }
 
@@ -51,14 +52,15 @@ TEST(CorrectedVariant, SmallAmplitudeRockingRunAgreesWithSimbody) {
       if (d.channel == ch) return d.max_abs_diff_over_pp;
     throw std::runtime_error("no channel " + ch);
   };
-  // measured (max |diff| / p-p): roll 2e-4, lateral 2e-4, freight lateral 5e-4; center plate
-  // 1.1e-2, wheels 2.4e-3, bolster lateral 2.5e-2 (a gib closes in one run only)
+  // bounds about twice the measured max |diff| / p-p: roll 2e-4, lateral 2e-4, freight lateral
+  // 5e-4, center plate 1.1e-2, wheels 2.4e-3, bolster lateral 2.5e-2 (a gib closes in one run only)
   for (const char* ch : {"carbody_roll_deg", "carbody_lateral_in", "freight_lateral_accel_g"}) {
-    EXPECT_LT(of(c, ch), 2e-3) << ch;
+    EXPECT_LT(of(c, ch), 1e-3) << ch;
     EXPECT_GT(of(p, ch), 0.1) << ch << " (paper variant)";   // measured 0.33, 0.39, 0.18
   }
-  for (const char* ch : {"centerplate_front_lb", "wheels_front_left_lb", "bolster_front_lateral_lb"})
-    EXPECT_LT(of(c, ch), 5e-2) << ch;
+  EXPECT_LT(of(c, "centerplate_front_lb"), 2.5e-2);
+  EXPECT_LT(of(c, "wheels_front_left_lb"), 5e-3);
+  EXPECT_LT(of(c, "bolster_front_lateral_lb"), 5e-2);
 }
 
 }  // namespace

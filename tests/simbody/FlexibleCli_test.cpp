@@ -23,8 +23,23 @@ TEST(FlexibleCli, TheClosedFormRefusesAFlexibleCarBody) {
   const Result r = run("run --engine closedform --carbody beam --quiet --vehicle " + kBoxcar);
   EXPECT_NE(r.exit_code, 0);
   EXPECT_EQ(r.err, "railcar: error: " + kBoxcar +
-                       ": carbody.model: the closedform engine models the rigid car body only, got beam (use "
-                       "--engine simbody, or --carbody rigid)\n");
+                       ": carbody.model: the closedform engine models the rigid car body only, got beam (from the "
+                       "file or --carbody; use --engine simbody, or --carbody rigid)\n");
+}
+
+TEST(FlexibleCli, ARigidCarDoesNotNeedAFlexibleBodysRelations) {
+  // a pitch inertia too small for a uniform 606-in body matters only once a flexible body is chosen
+  const railcar::test::TempDir d;
+  const std::string file = d.file("small_pitch.yaml");
+  railcar::test::writeText(file, railcar::test::replaced(railcar::test::readText(kBoxcar),
+                                                         "pitch_inertia_lb_in_s2: 16650000",
+                                                         "pitch_inertia_lb_in_s2: 12000000"));
+  const Result rigid = run("static --engine closedform --vehicle " + file);
+  EXPECT_EQ(rigid.exit_code, 0) << rigid.err;
+  const Result beam = run("static --carbody beam --vehicle " + file);
+  EXPECT_NE(beam.exit_code, 0);
+  EXPECT_NE(beam.err.find(file + ": carbody.flexibility.mass_length_in: expected a number <= "), std::string::npos)
+      << beam.err;
 }
 
 TEST(FlexibleCli, CompareAFlexibleCarAgainstTheRigidOne) {
