@@ -164,19 +164,10 @@ void ClosedFormModel::buildElements(const VehicleParameters& v, DampingModel dam
   vertical_c_ = c_eq;
   const double c_vert = c_eq;
   const double f_vert = coulomb ? d.wedge_friction_force_lb : 0.0;
-  // friction_wedge: stroke limits of one wedge (constant-damped) or per inch of compression
-  // (variable-damped); lateral: the mean static limit both ways (docs/damping.md D6)
-  StrokeForces wedge_const{0.0, 0.0}, wedge_slope{0.0, 0.0};
-  double wedge_lat = 0.0;
-  if (wedge) {
-    if (d.truck_type == TruckType::ConstantDamped) {
-      wedge_const = constantDampedForces(d);
-    } else {
-      const StrokeFactors kappa = wedgeStrokeFactors(d);
-      wedge_slope = {kappa.up * wedgeSpringRate_lb_per_in(d), kappa.down * wedgeSpringRate_lb_per_in(d)};
-    }
-    wedge_lat = d.lateral_to_vertical_ratio * staticWedgeForces(v).mean();
-  }
+  // friction_wedge: the wedge elements' stroke limits (model/WedgeDamping.h, docs/damping.md D6)
+  const WedgeElementLimits limits = wedge ? wedgeElementLimits(v) : WedgeElementLimits{};
+  const StrokeForces wedge_const = limits.vertical, wedge_slope = limits.vertical_per_in;
+  const double wedge_lat = limits.lateral_lb;
 
   elements_.clear();
   for (int k = 0; k < kNE; ++k) {

@@ -40,7 +40,7 @@ struct Element {
   double coulomb_force_lb;       // F0, Coulomb (0: none); the upstroke limit (gdot > 0)
   // friction_wedge (docs/damping.md): F = F_lim tanh(gdot / v_eps), F_lim = coulomb_force_lb +
   // up_per_in max(-g, 0) for gdot >= 0, coulomb_down_force_lb + down_per_in max(-g, 0) below
-  double coulomb_down_force_lb = 0.0;            // downstroke limit (= F0 for SGNFUN)
+  double coulomb_down_force_lb = 0.0;            // downstroke limit (= F0 for SGNFUN: set both!)
   double coulomb_up_lb_per_in = 0.0;             // variable-damped: per inch of compression
   double coulomb_down_lb_per_in = 0.0;
 };

@@ -166,4 +166,26 @@ inline double wedgeEquivalentViscous_lb_s_per_in(const VehicleParameters& v, dou
          (units::kPi * 2.0 * units::kPi * f_hz * v.damping.equivalent_amplitude_in);
 }
 
+/// The stroke limits of one friction-wedge element, the same for every engine (docs/damping.md D2,
+/// D6): vertical, a limit at zero compression plus one per inch of spring compression (constant-damped:
+/// C-1's forces and no slope; variable-damped: no constant and kappa times the wedge spring rate);
+/// lateral, the mean static vertical limit times damping.lateral_to_vertical_ratio, both ways.
+struct WedgeElementLimits {
+  StrokeForces vertical{0.0, 0.0};          // lb
+  StrokeForces vertical_per_in{0.0, 0.0};   // lb per inch of compression
+  double lateral_lb = 0.0;
+};
+inline WedgeElementLimits wedgeElementLimits(const VehicleParameters& v) {
+  const DampingParameters& d = v.damping;
+  WedgeElementLimits L;
+  if (d.truck_type == TruckType::ConstantDamped) {
+    L.vertical = constantDampedForces(d);
+  } else {
+    const StrokeFactors kappa = wedgeStrokeFactors(d);
+    L.vertical_per_in = {kappa.up * wedgeSpringRate_lb_per_in(d), kappa.down * wedgeSpringRate_lb_per_in(d)};
+  }
+  L.lateral_lb = d.lateral_to_vertical_ratio * staticWedgeForces(v).mean();
+  return L;
+}
+
 }  // namespace railcar

@@ -174,18 +174,10 @@ void SimbodyModel::build(const VehicleParameters& v, const Scenario& scenario, D
   const StickSlipLaw bristle{dp.stick_slip_stiffness_lb_per_in, dp.stick_slip_damping_lb_s_per_in,
                              dp.stick_slip_breakaway_fraction};
   StickSlipWedge::Limits vertical_limits, lateral_limits;
-  if (stick_slip) {
-    if (dp.truck_type == TruckType::ConstantDamped) {
-      const StrokeForces F = constantDampedForces(dp);
-      vertical_limits.up_lb = F.up_lb;
-      vertical_limits.down_lb = F.down_lb;
-    } else {
-      const StrokeFactors kappa = wedgeStrokeFactors(dp);
-      vertical_limits.up_lb_per_in = kappa.up * wedgeSpringRate_lb_per_in(dp);
-      vertical_limits.down_lb_per_in = kappa.down * wedgeSpringRate_lb_per_in(dp);
-    }
-    // lateral: the mean stroke limit at the static state, both ways (docs/damping.md D6)
-    lateral_limits.up_lb = lateral_limits.down_lb = dp.lateral_to_vertical_ratio * staticWedgeForces(v).mean();
+  if (stick_slip) {   // the stroke limits shared with the closed form (model/WedgeDamping.h)
+    const WedgeElementLimits L = wedgeElementLimits(v);
+    vertical_limits = {L.vertical.up_lb, L.vertical.down_lb, L.vertical_per_in.up_lb, L.vertical_per_in.down_lb};
+    lateral_limits.up_lb = lateral_limits.down_lb = L.lateral_lb;
   }
 
   // ---- force elements (names as the closed-form engine's, docs/model.md)
