@@ -59,3 +59,9 @@ if(BUILD_TESTING)
   file(GLOB RAILCAR_SIMBODY_TESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/simbody/*.cpp)
   set_source_files_properties(${RAILCAR_SIMBODY_TESTS} DIRECTORY tests PROPERTIES COMPILE_OPTIONS "-UNDEBUG")
 endif()
+
+# ---- the Python module `import railcar` (python/, docs/python.md), when pybind11 is found
+option(RAILCAR_PYTHON "Build the Python module (needs pybind11)" ON)
+if(RAILCAR_PYTHON)
+  add_subdirectory(python)
+endif()

@@ -16,6 +16,8 @@ PACKAGES=(
   libceres-dev         # Ceres 2.1: least squares of railcar calibrate
   python3-matplotlib python3-numpy  # figures: tools/plot.py, railcar run --plot, and their tests
   clang-14 libfuzzer-14-dev  # libFuzzer targets of the file parsers (tests/fuzz, docs/reliability.md)
+  pybind11-dev python3-pybind11 python3-dev python3-pytest  # the Python module `import railcar` and its tests (python/, docs/python.md)
+  python3-distributed python3-pandas  # railcar.study on a Dask cluster, its table (docs/distributed.md)
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

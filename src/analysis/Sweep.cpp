@@ -89,6 +89,18 @@ SweepRow sweepRow(double speed_mph, const TimeSeries& series, const nlohmann::js
   return r;
 }
 
+SweepRow sweepRowOf(double speed_mph, const RunResult& r) {
+  SweepRow row = sweepRow(speed_mph, r.dense, summarizeRun(r));
+  row.force_evaluations = r.evaluations;
+  row.duration_s = r.series.time().back();
+  if (r.steady_state.requested) {
+    row.settled = r.steady_state.settled;
+    row.settle_time_s = r.steady_state.settle_time_s;
+    row.steady_amplitude = r.steady_state.amplitude;
+  }
+  return row;
+}
+
 SweepResult runSweep(const VehicleParameters& vehicle, const Scenario& scenario, const std::vector<double>& speeds,
                      const SweepOptions& options, const SweepProgress& progress) {
   if (speeds.empty()) throw Error("sweep: no speeds");
@@ -145,14 +157,7 @@ SweepResult runSweep(const VehicleParameters& vehicle, const Scenario& scenario,
     control.end_on_whole_cycles = continuing;
     control.initial_state = start;
     const RunResult r = simulate(*engine, scenarios[i], options.integrator, cb, control);
-    SweepRow row = sweepRow(speeds[i], r.dense, summarizeRun(r));
-    row.force_evaluations = r.evaluations;
-    row.duration_s = r.series.time().back();
-    if (r.steady_state.requested) {
-      row.settled = r.steady_state.settled;
-      row.settle_time_s = r.steady_state.settle_time_s;
-      row.steady_amplitude = r.steady_state.amplitude;
-    }
+    SweepRow row = sweepRowOf(speeds[i], r);
     if (final_state) *final_state = r.final_state;
     return row;
   };

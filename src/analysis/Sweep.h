@@ -97,6 +97,10 @@ SweepResult runSweep(const VehicleParameters& vehicle, const Scenario& scenario,
 /// of wheels_front_left_lb, its time series.
 SweepRow sweepRow(double speed_mph, const TimeSeries& series, const nlohmann::json& summary);
 
+/// The row of a finished run at `speed_mph`: sweepRow() of its dense samples and summary, with its
+/// force evaluations, duration and steady-state result (what a sweep stores for that speed).
+SweepRow sweepRowOf(double speed_mph, const RunResult& r);
+
 /// sweep.json: {"critical_speed_mph", "scenario", "engine", "duration_s", "jobs",
 /// "rows": [{"speed_mph", "max_roll_pp_deg", ..., "settled"}], and with a direction
 /// "branches": {"up": rows, "down": rows} (each in ascending speed order) and

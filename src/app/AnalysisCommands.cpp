@@ -19,6 +19,7 @@
 #include "app/CommonOptions.h"
 #include "app/OptionBounds.h"
 #include "app/ResultFolder.h"
+#include "app/RunReports.h"
 #include "analysis/Spectrum.h"
 #include "analysis/Sweep.h"
 #include "core/Error.h"
@@ -348,12 +349,7 @@ int AnalysisCommands::State::runSweep() {
   ResultFolder folder(sw.out.empty() ? defaultOutputFolder("sweep-", scenario.name) : sw.out, sweepFolderEntries());
 
   const analysis::SweepResult r = analysis::runSweep(vehicle, scenario, speeds, o, progress);
-  nlohmann::json j = analysis::sweepJson(r);
-  j["vehicle_file"] = vehicle.source_file;
-  j["scenario_file"] = scenario.source_file;
-  j["freight_location"] = scenario.freight.name;
-  j["damping"] = dampingName(vehicle.damping.model);
-  j["rtol"] = o.integrator.relative_tolerance;
+  const nlohmann::json j = sweepReport(r, model, o.integrator.relative_tolerance);
   writeTextFileAtomically(folder.file("sweep.csv"), analysis::sweepCsv(r));
   writeTextFileAtomically(folder.file("sweep.json"), j.dump(2) + "\n");
   folder.commit();
@@ -380,27 +376,9 @@ int AnalysisCommands::State::runModes() {
   const Scenario& scenario = model.scenario;
   const Scenario level = analysis::levelTrackScenario(scenario);
   auto engine = makeEngine(mo.model.engine, vehicle, level, engineSettings(mo.model));
-  analysis::ModesOptions opt;
-  if (mo.angle_length_in)
-    opt.angle_length_in = *mo.angle_length_in;
-  else
-    opt.coordinate_scale_in = analysis::radiusOfGyrationScales(vehicle);
-  // a flexible car body's joint angles (docs/flexible.md): the car body's roll radius of gyration for
-  // a twist, its pitch radius of gyration for a bending joint (the car body's q4 = psi1, q5 = phi1)
-  if (!opt.coordinate_scale_in.empty()) {
-    const std::vector<std::string> names = engine->coordinateNames();
-    const double roll_scale = opt.coordinate_scale_in[3], pitch_scale = opt.coordinate_scale_in[4];
-    for (std::size_t i = opt.coordinate_scale_in.size(); i < names.size(); ++i)
-      opt.coordinate_scale_in.push_back(names[i].find("_bending_") != std::string::npos ? pitch_scale : roll_scale);
-  }
-  const analysis::ModesResult r = analysis::computeModes(*engine, opt);
+  const analysis::ModesResult r = linearModes(*engine, vehicle, mo.angle_length_in);
   if (mo.json) {
-    nlohmann::json j = analysis::modesJson(r);
-    j["engine"] = engine->name();
-    j["vehicle_file"] = vehicle.source_file;
-    j["freight_location"] = scenario.freight.name;
-    j["damping"] = "viscous";
-    j["damping_speed_mph"] = scenario.speed_mph;
+    const nlohmann::json j = modesReport(r, *engine, model);
     std::cout << j.dump(2) << "\n";
     return 0;
   }

@@ -20,6 +20,7 @@
 #include "app/Plotting.h"
 #include "app/TrackCommands.h"
 #include "app/ResultFolder.h"
+#include "app/RunReports.h"
 #include "app/ValidateCommand.h"
 #include "app/CalibrateCommand.h"
 #include "core/Error.h"
@@ -62,25 +63,8 @@ int runCommand(const RunOptions& o) {
   RunControl control = runControlFor(l.scenario, l.vehicle);
   control.steady_state = steadyStateOptions(o.steady);
   const RunResult r = simulate(*engine, l.scenario, io, terminalProgress(o.quiet), control);
-  nlohmann::json summary = summarizeRun(r);
-  nlohmann::json run = {
-      {"engine", engine->name()},
-      {"vehicle_file", l.vehicle.source_file},
-      {"scenario", l.scenario.name},
-      {"scenario_file", l.scenario.source_file},
-      {"track_file", l.scenario.track.source_file},
-      {"speed_mph", l.scenario.speed_mph},
-      {"duration_s", r.series.time().back()},
-      {"damping", dampingName(l.vehicle.damping.model)},
-      {"truck_type", truckTypeName(l.vehicle.damping.truck_type)},   // docs/damping.md
-      {"carbody", carBodyModelName(l.vehicle.carbody.model)},   // docs/flexible.md
-      {"freight_location", l.scenario.freight.name},
-      {"integrator", o.integrator.method},
-      {"rtol", io.relative_tolerance},
-      {"force_evaluations", r.evaluations},
-      {"wall_time_s", r.wall_time_s}};
-  nlohmann::json doc = summary;
-  doc["run"] = run;
+  const nlohmann::json doc = runSummaryDocument(l, *engine, o.integrator.method, io, r);
+  const nlohmann::json summary = summarizeRun(r);
 
   // both files in a temporary folder, moved into place together (app/ResultFolder.h)
   writeTimeSeriesCsv(r.series, folder.file("timeseries.csv"));
@@ -114,38 +98,7 @@ struct StaticOptions {
 int staticCommand(const StaticOptions& o) {
   Loaded l = loadModel(o.model);
   auto engine = makeEngine(o.model.engine, l.vehicle, l.scenario, engineSettings(o.model));
-  // the paper's static state: level track (App. A origin convention: free-length positions)
-  const Eigen::VectorXd q = engine->staticEquilibrium(RailInputs{});
-  std::vector<double> ch;
-  engine->channels(0.0, engine->stateAtRest(q), ch);
-  const auto names = engine->channelNames();
-  auto value = [&](const std::string& n) {
-    for (std::size_t i = 0; i < names.size(); ++i)
-      if (names[i] == n) return ch[i];
-    throw Error("static: missing channel " + n);
-  };
-  nlohmann::json j;
-  j["engine"] = engine->name();
-  j["vehicle_file"] = l.vehicle.source_file;
-  j["freight_location"] = l.scenario.freight.name;
-  // vertical displacement of each body from its free-length position, in (negative = down)
-  j["carbody_z_in"] = value("carbody_vertical_in");
-  j["bolster_front_z_in"] = value("bolster_front_vertical_in");
-  j["bolster_rear_z_in"] = value("bolster_rear_vertical_in");
-  j["truck_front_z_in"] = value("truck_front_vertical_in");
-  j["truck_rear_z_in"] = value("truck_rear_vertical_in");
-  j["freight_z_in"] = value("freight_vertical_in");
-  j["carbody_roll_deg"] = value("carbody_roll_deg");
-  j["carbody_pitch_deg"] = value("carbody_pitch_deg");
-  // static side-bearing clearances (DELGAP's gaps)
-  for (const char* n : {"front_left", "front_right", "rear_left", "rear_right"}) {
-    const std::string key = std::string("sidebearing_") + n + "_clearance_in";
-    j[key] = value(key);
-  }
-  j["centerplate_front_lb"] = value("centerplate_front_lb");
-  j["centerplate_rear_lb"] = value("centerplate_rear_lb");
-  j["wheel_front_lead_left_lb"] = value("wheel_front_lead_left_lb");
-  j["spring_front_left_compression_in"] = value("spring_front_left_compression_in");
+  const nlohmann::json j = staticEquilibriumReport(*engine, l);
   if (o.json) {
     std::cout << j.dump(2) << "\n";
     return 0;

@@ -79,10 +79,7 @@ nlohmann::json dampingReport(const VehicleParameters& v, double f_hz, double A_i
   return j;
 }
 
-int runDampingCommand(const DampingOptions& o) {
-  VehicleParameters v = loadVehicle(resolveVehiclePath(o.vehicle));
-  if (o.truck_type == "constant_damped") v.damping.truck_type = TruckType::ConstantDamped;
-  if (o.truck_type == "variable_damped") v.damping.truck_type = TruckType::VariableDamped;
+nlohmann::json dampingReportFor(VehicleParameters v, const DampingOptions& o) {
   if (o.frequency_hz && o.speed_mph)
     throw Error("damping: give --frequency-hz or --speed-mph, not both");
   double f_hz = 0.0;
@@ -101,8 +98,17 @@ int runDampingCommand(const DampingOptions& o) {
   const double A_in = o.amplitude_in ? *o.amplitude_in : v.damping.equivalent_amplitude_in;
   if (!(std::isfinite(A_in) && A_in > 0.0))
     throw Error("damping: --amplitude-in must be > 0 (in), got " + std::to_string(A_in));
-  const nlohmann::json j = dampingReport(v, f_hz, A_in);
+  nlohmann::json j = dampingReport(v, f_hz, A_in);
   requireFiniteJson(j, "damping");   // text or JSON: no inf or NaN leaves (issue 15)
+  return j;
+}
+
+int runDampingCommand(const DampingOptions& o) {
+  VehicleParameters v = loadVehicle(resolveVehiclePath(o.vehicle));
+  if (o.truck_type == "constant_damped") v.damping.truck_type = TruckType::ConstantDamped;
+  if (o.truck_type == "variable_damped") v.damping.truck_type = TruckType::VariableDamped;
+  const nlohmann::json j = dampingReportFor(v, o);
+  const double f_hz = j["frequency_hz"].get<double>(), A_in = j["amplitude_in"].get<double>();
   if (o.json) {
     std::cout << j.dump(2) << "\n";
     return 0;

@@ -31,4 +31,9 @@ int runDampingCommand(const DampingOptions& options);
 /// Throws railcar::Error for f <= 0 or A <= 0.
 nlohmann::json dampingReport(const VehicleParameters& vehicle, double frequency_hz, double amplitude_in);
 
+/// The report of `railcar damping` for `vehicle` (its truck type already chosen) at the options'
+/// frequency (or f = V/RL of their speed) and amplitude (default: damping.equivalent_amplitude_in);
+/// `options.vehicle` is not read. Throws railcar::Error as the command does.
+nlohmann::json dampingReportFor(VehicleParameters vehicle, const DampingOptions& options);
+
 }  // namespace railcar::app
