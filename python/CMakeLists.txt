@@ -33,8 +33,10 @@ add_custom_target(railcar_python_package ALL
   COMMENT "railcar Python package in ${RAILCAR_PY_PACKAGE_DIR}")
 add_dependencies(_railcar railcar_python_package)
 
-# Install: the package into Python's module directory below the prefix (lib/python3/dist-packages on Debian).
-set(RAILCAR_PY_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING "where `cmake --install` puts the railcar Python package, relative to the prefix")
+# Install: the package into Debian's module directory below the prefix, on Debian's sys.path for the
+# prefixes /usr and /usr/local (lib/python3.11/dist-packages).
+set(RAILCAR_PY_INSTALL_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
+    CACHE STRING "where `cmake --install` puts the railcar Python package, relative to the prefix")
 install(TARGETS _railcar LIBRARY DESTINATION ${RAILCAR_PY_INSTALL_DIR}/railcar)
 install(FILES ${RAILCAR_PY_FILES} DESTINATION ${RAILCAR_PY_INSTALL_DIR}/railcar)
 

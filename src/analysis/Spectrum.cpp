@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "core/Error.h"
+#include "core/FftwPlannerLock.h"
 
 namespace railcar::analysis {
 
@@ -24,9 +25,9 @@ std::string num(double v) {
 }
 
 /// Real-to-complex DFT of `in` (size N): X_k, k = 0 .. N/2. FFTW's planner is not
-/// thread-safe, so planning and destruction are serialized.
+/// thread-safe, so planning and destruction are serialized (core/FftwPlannerLock.h).
 std::vector<std::complex<double>> realDft(const std::vector<double>& in) {
-  static std::mutex planner_mutex;
+  std::mutex& planner_mutex = fftwPlannerMutex();
   const int n = static_cast<int>(in.size());
   const int m = n / 2 + 1;
   double* buf = fftw_alloc_real(static_cast<std::size_t>(n));

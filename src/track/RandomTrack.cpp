@@ -8,6 +8,7 @@
 #include <random>
 
 #include "core/Error.h"
+#include "core/FftwPlannerLock.h"
 #include "core/Units.h"
 #include "track/FraSpectrum.h"
 #include "track/Perturbation.h"
@@ -55,9 +56,16 @@ SampledTrack synthesizeRandomTrack(const RandomSpec& spec) {
       X[k] = 0.5 * spec.scale * a_in * std::polar(1.0, theta);
     }
     if (!on) continue;
-    fftw_plan p = fftw_plan_dft_c2r_1d(int(M), reinterpret_cast<fftw_complex*>(X.data()), x.data(), FFTW_ESTIMATE);
+    fftw_plan p;
+    {
+      std::lock_guard<std::mutex> lock(fftwPlannerMutex());   // core/FftwPlannerLock.h
+      p = fftw_plan_dft_c2r_1d(int(M), reinterpret_cast<fftw_complex*>(X.data()), x.data(), FFTW_ESTIMATE);
+    }
     fftw_execute(p);
-    fftw_destroy_plan(p);
+    {
+      std::lock_guard<std::mutex> lock(fftwPlannerMutex());
+      fftw_destroy_plan(p);
+    }
     const TrackChannel target = channel == RandomChannel::Surface      ? TrackChannel::Surface
                                 : channel == RandomChannel::CrossLevel ? TrackChannel::CrossLevel
                                 : channel == RandomChannel::Alignment  ? TrackChannel::Alignment
