@@ -126,47 +126,47 @@ py::array_t<double> channelMatrix(const TimeSeries& ts) {
   return a;
 }
 
-/// The sweep row of a run as JSON (sweepJson's keys and integer counts).
-nlohmann::json rowJson(double speed_mph, const RunResult& r) {
-  analysis::SweepResult one;
-  one.rows.push_back(analysis::sweepRowOf(speed_mph, r));
-  return analysis::sweepJson(one)["rows"][0];
-}
-
-/// One finished run, as a dict of plain Python objects (picklable: results travel between
-/// Dask workers): time, values, names, units, summary (the text of summary.json), row (JSON text:
-/// its sweep row), engine.
-py::dict runDict(const app::Loaded& l, const Engine& engine, const std::string& method, const IntegratorOptions& io,
-                 const RunResult& r) {
-  py::dict d;
-  d["engine"] = engine.name();
-  d["time"] = vectorArray(r.series.time());
-  d["values"] = channelMatrix(r.series);
-  d["names"] = r.series.channelNames();
-  std::vector<std::string> units;
-  for (const auto& n : r.series.channelNames()) units.push_back(analysis::channelUnit(n));
-  d["units"] = units;
-  d["summary"] = app::runSummaryDocument(l, engine, method, io, r).dump(2) + "\n";   // summary.json's text
-  d["row"] = rowJson(l.scenario.speed_mph, r).dump();
-  return d;
-}
-
+/// A finished run and its documents, all computed without the GIL.
 struct Finished {
-  std::unique_ptr<Engine> engine;
-  IntegratorOptions io;
+  std::string engine_name;
   RunResult result;
+  std::string summary_text;   // summary.json's text (dump(2) and a newline, as `railcar run` writes it)
+  std::string row_text;       // its sweep row as JSON (sweepJson's keys and integer counts)
 };
 
-/// Builds the engine and runs it, as `railcar run` does; call without the GIL.
+/// Builds the engine and runs it, as `railcar run` does, and makes its documents; call without the GIL.
 Finished runCase(const app::Loaded& l, const RunOptions& o, const app::IntegratorChoice& choice,
                  const EngineSettings& settings, const SteadyStateOptions& steady) {
   Finished f;
-  f.engine = makeEngine(o.engine, l.vehicle, l.scenario, settings);
-  f.io = app::integratorOptions(choice, o.engine);
+  auto engine = makeEngine(o.engine, l.vehicle, l.scenario, settings);
+  const IntegratorOptions io = app::integratorOptions(choice, o.engine);
   RunControl control = runControlFor(l.scenario, l.vehicle);
   control.steady_state = steady;
-  f.result = simulate(*f.engine, l.scenario, f.io, {}, control);
+  f.result = simulate(*engine, l.scenario, io, {}, control);
+  f.engine_name = engine->name();
+  const nlohmann::json summary = summarizeRun(f.result);   // once: it refines extrema and filters
+  f.summary_text = app::runSummaryDocument(l, *engine, o.integrator, io, f.result, summary).dump(2) + "\n";
+  analysis::SweepResult one;
+  one.rows.push_back(analysis::sweepRowOf(l.scenario.speed_mph, f.result, summary));
+  f.row_text = analysis::sweepJson(one)["rows"][0].dump();
   return f;
+}
+
+/// One finished run, as a dict of plain Python objects (picklable: results travel between Dask
+/// workers): engine, time, values, names, units, summary (the text of summary.json), row.
+py::dict runDict(const Finished& f) {
+  const TimeSeries& ts = f.result.series;
+  py::dict d;
+  d["engine"] = f.engine_name;
+  d["time"] = vectorArray(ts.time());
+  d["values"] = channelMatrix(ts);
+  d["names"] = ts.channelNames();
+  std::vector<std::string> units;
+  for (const auto& n : ts.channelNames()) units.push_back(analysis::channelUnit(n));
+  d["units"] = units;
+  d["summary"] = f.summary_text;
+  d["row"] = f.row_text;
+  return d;
 }
 
 // ------------------------------------------------------------------ loaders
@@ -222,7 +222,7 @@ py::dict run(const Vehicle& v, const ScenarioHandle& s, const RunOptions& o) {
     py::gil_scoped_release release;
     f = runCase(l, o, choice, settings, steady);
   }
-  return runDict(l, *f.engine, o.integrator, f.io, f.result);
+  return runDict(f);
 }
 
 std::string staticEquilibrium(const Vehicle& v, const ScenarioHandle& s, const RunOptions& o) {
@@ -274,17 +274,16 @@ py::tuple compare(const Vehicle& v, const ScenarioHandle& s, const RunOptions& r
     }
     t.join();
     if (eb) std::rethrow_exception(eb);
-    if (a.engine->name() == b.engine->name())
+    if (a.engine_name == b.engine_name)
       throw Error("engines: expected REFERENCE,OTHER (two engines), got '" + reference.engine + "," + other.engine + "'");
     const analysis::Comparison c =
-        analysis::compareSeries(a.result.series, b.result.series, a.engine->name(), b.engine->name());
+        analysis::compareSeries(a.result.series, b.result.series, a.engine_name, b.engine_name);
     j = analysis::comparisonJson(c);
     j["scenario"] = l.scenario.name;
     j["speed_mph"] = l.scenario.speed_mph;
     j["duration_s"] = l.scenario.duration_s;
   }
-  return py::make_tuple(j.dump(), runDict(l, *a.engine, reference.integrator, a.io, a.result),
-                        runDict(l, *b.engine, other.integrator, b.io, b.result));
+  return py::make_tuple(j.dump(), runDict(a), runDict(b));
 }
 
 /// `railcar sweep`: (sweep.json's document, sweep.csv's text).

@@ -89,8 +89,10 @@ SweepRow sweepRow(double speed_mph, const TimeSeries& series, const nlohmann::js
   return r;
 }
 
-SweepRow sweepRowOf(double speed_mph, const RunResult& r) {
-  SweepRow row = sweepRow(speed_mph, r.dense, summarizeRun(r));
+SweepRow sweepRowOf(double speed_mph, const RunResult& r) { return sweepRowOf(speed_mph, r, summarizeRun(r)); }
+
+SweepRow sweepRowOf(double speed_mph, const RunResult& r, const nlohmann::json& summary) {
+  SweepRow row = sweepRow(speed_mph, r.dense, summary);
   row.force_evaluations = r.evaluations;
   row.duration_s = r.series.time().back();
   if (r.steady_state.requested) {

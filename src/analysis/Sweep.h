@@ -100,6 +100,8 @@ SweepRow sweepRow(double speed_mph, const TimeSeries& series, const nlohmann::js
 /// The row of a finished run at `speed_mph`: sweepRow() of its dense samples and summary, with its
 /// force evaluations, duration and steady-state result (what a sweep stores for that speed).
 SweepRow sweepRowOf(double speed_mph, const RunResult& r);
+/// The same with the run's summary (summarizeRun(r)) already computed.
+SweepRow sweepRowOf(double speed_mph, const RunResult& r, const nlohmann::json& summary);
 
 /// sweep.json: {"critical_speed_mph", "scenario", "engine", "duration_s", "jobs",
 /// "rows": [{"speed_mph", "max_roll_pp_deg", ..., "settled"}], and with a direction

@@ -63,8 +63,8 @@ int runCommand(const RunOptions& o) {
   RunControl control = runControlFor(l.scenario, l.vehicle);
   control.steady_state = steadyStateOptions(o.steady);
   const RunResult r = simulate(*engine, l.scenario, io, terminalProgress(o.quiet), control);
-  const nlohmann::json doc = runSummaryDocument(l, *engine, o.integrator.method, io, r);
   const nlohmann::json summary = summarizeRun(r);
+  const nlohmann::json doc = runSummaryDocument(l, *engine, o.integrator.method, io, r, summary);
 
   // both files in a temporary folder, moved into place together (app/ResultFolder.h)
   writeTimeSeriesCsv(r.series, folder.file("timeseries.csv"));

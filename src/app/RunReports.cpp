@@ -7,8 +7,8 @@
 namespace railcar::app {
 
 nlohmann::json runSummaryDocument(const Loaded& l, const Engine& engine, const std::string& integrator_method,
-                                  const IntegratorOptions& io, const RunResult& r) {
-  nlohmann::json doc = summarizeRun(r);
+                                  const IntegratorOptions& io, const RunResult& r, nlohmann::json summary) {
+  nlohmann::json doc = std::move(summary);
   doc["run"] = {{"engine", engine.name()},
                 {"vehicle_file", l.vehicle.source_file},
                 {"scenario", l.scenario.name},

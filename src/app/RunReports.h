@@ -15,11 +15,11 @@
 
 namespace railcar::app {
 
-/// summary.json of `railcar run`: summarizeRun(r) and under "run" the engine, files, speed,
-/// duration, damping, car body, freight location, integrator (`integrator_method`: rk4 |
-/// dopri5), rtol, force evaluations and wall time (docs/outputs.md).
+/// summary.json of `railcar run`: `summary` (summarizeRun(r), computed once by the caller) and
+/// under "run" the engine, files, speed, duration, damping, car body, freight location, integrator
+/// (`integrator_method`: rk4 | dopri5), rtol, force evaluations and wall time (docs/outputs.md).
 nlohmann::json runSummaryDocument(const Loaded& model, const Engine& engine, const std::string& integrator_method,
-                                  const IntegratorOptions& io, const RunResult& r);
+                                  const IntegratorOptions& io, const RunResult& r, nlohmann::json summary);
 
 /// Writes DIR/timeseries.csv and DIR/summary.json as `railcar run` does: both or neither
 /// (app/ResultFolder.h; `option` names the folder in messages). Returns the destination.
