@@ -77,7 +77,12 @@ int runCommand(const RunOptions& o) {
       {"freight_location", l.scenario.freight.name},
       {"integrator", o.integrator.method},
       {"rtol", io.relative_tolerance},
+      {"event_location", io.locate_events},
       {"force_evaluations", r.evaluations},
+      {"steps", r.steps},
+      {"rejected_steps", r.rejected_steps},
+      {"events", r.events},
+      {"event_restarts", r.event_restarts},
       {"wall_time_s", r.wall_time_s}};
   nlohmann::json doc = summary;
   doc["run"] = run;

@@ -132,6 +132,9 @@ void addIntegratorOptions(CLI::App* cmd, IntegratorChoice& c) {
                   "dopri5 relative tolerance (absolute = rtol/100 in in, rad); default: 1e-5 for simbody, "
                   "1e-7 for closedform (docs/performance.md)")
       ->check(checkedNumber(option_bounds::kRtol));
+  cmd->add_flag("--event-location", c.event_location,
+                "dopri5: end a step at every clearance switch (located on the dense output) and at the "
+                "rail inputs' kinks instead of stepping over them (docs/numerics.md \"Event location\")");
 }
 
 void addSteadyStateOptions(CLI::App* cmd, SteadyStateChoice& c) {
@@ -171,6 +174,7 @@ IntegratorOptions integratorOptions(const IntegratorChoice& c, const std::string
     o.relative_tolerance = *c.rtol;
     o.absolute_tolerance = *c.rtol * 1e-2;
   }
+  o.locate_events = c.event_location;
   return o;
 }
 

@@ -1,7 +1,6 @@
 #include "closedform/ClosedFormModel.h"
 
 #include <cmath>
-#include <Eigen/Cholesky>
 
 #include "core/Error.h"
 #include "model/EquilibriumHints.h"
@@ -112,6 +111,23 @@ ClosedFormModel::ClosedFormModel(const VehicleParameters& v, const Scenario& sce
   for (const std::string& c : freightElementChannelNames(scenario)) channel_names_.push_back(c);
   spring_on_.fill(true);
   damper_on_.fill(true);
+  for (int c = 0; c < channels::kChannelElements; ++c)
+    channel_elements_[c] = elementIndex(channels::channelElementNames()[c]);
+  mass_blocks_ = findMassBlocks();
+  for (int k = 0; k < kNE; ++k)
+    if (elements_[k].law == ElementLaw::Clearance) clearance_elements_.push_back(k);
+}
+
+void ClosedFormModel::witnesses(double t, const Eigen::VectorXd& y, Eigen::VectorXd& w) {
+  // the deflections alone (no forces, no solve): g(q, u(t))
+  const RailInputs inputs = track_.at(t);
+  const auto u = packInputs(inputs, false);
+  const auto ud = packInputs(inputs, true);
+  static thread_local Eigen::Matrix<double, kNE, kN, Eigen::RowMajor> J;
+  std::array<double, kNE> g{}, g_rate{};
+  eq_->deflections(y.data(), u.data(), ud.data(), sym_, g.data(), J.data(), g_rate.data());
+  w.resize(numWitnesses());
+  for (int i = 0; i < numWitnesses(); ++i) w[i] = g[clearance_elements_[i]];
 }
 
 Eigen::VectorXd ClosedFormModel::accelerationsAt(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
@@ -299,13 +315,26 @@ void ClosedFormModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>
   eq_->massMatrix(ev.q.data(), sym_, M.data());
   Eigen::Matrix<double, kN, 1> c;
   eq_->velocityTerms(ev.q.data(), ev.qd.data(), sym_, c.data());
-  Eigen::LDLT<Eigen::Matrix<double, kN, kN>> ldlt(M);
-  ev.qdd = ldlt.solve(Qf - c);
+  ev.qdd = mass_blocks_.solve(M, Qf - c);
 
   ev.kinetic_energy_in_lb = 0.5 * ev.qd.dot(M * ev.qd);
   ev.potential_energy_in_lb = V;
   ev.dissipated_power_in_lb_per_s = P_diss;
   ev.input_power_in_lb_per_s = P_in;
+}
+
+MassBlocks ClosedFormModel::findMassBlocks() const {
+  // The pattern of M from the generated function at a generic configuration (every angle and
+  // offset a distinct non-round value, so that no structurally non-zero entry vanishes by
+  // coincidence); the blocks are the connected components of that pattern.
+  Eigen::Matrix<double, kN, 1> q;
+  for (int i = 0; i < kN; ++i) q[i] = 0.0123 + 0.0071 * i;
+  Eigen::Matrix<double, kN, kN, Eigen::RowMajor> M;
+  eq_->massMatrix(q.data(), sym_, M.data());
+  std::array<bool, kN * kN> nonzero{};
+  for (int i = 0; i < kN; ++i)
+    for (int j = 0; j < kN; ++j) nonzero[i * kN + j] = M(i, j) != 0.0 || M(j, i) != 0.0;
+  return MassBlocks(nonzero);
 }
 
 Eigen::Matrix<double, kN, 1> ClosedFormModel::generalizedForces(const Evaluation& ev) const {
@@ -354,10 +383,10 @@ void ClosedFormModel::channels(double t, const Eigen::VectorXd& y, std::vector<d
   evaluate(t, y.head(kN), y.segment(kN, kN), ev);
   channels::ChannelInputs in;
   for (int i = 0; i < kN; ++i) in.q[i] = ev.q[i];
-  in.element = [&](const std::string& name) {
-    const int k = elementIndex(name);
-    return channels::ElementState{ev.g[k], ev.spring_force_lb[k], ev.engaged[k]};
-  };
+  for (int c = 0; c < channels::kChannelElements; ++c) {
+    const int k = channel_elements_[c];
+    in.elements[c] = channels::ElementState{ev.g[k], ev.spring_force_lb[k], ev.engaged[k]};
+  }
   in.travel_to_solid_in = sym_.TL;
   // T5000 points: a = J qdd + (dJ/dt) qd, in the generated order (front/rear vertical,
   // front/rear roof lateral, front/rear floor lateral)

@@ -16,8 +16,10 @@
 
 #include <Eigen/Core>
 
+#include "closedform/MassBlocks.h"
 #include "closedform/generated/PaperEquations.h"
 #include "model/VehicleParameters.h"
+#include "output/ChannelAssembly.h"
 #include "scenario/Scenario.h"
 #include "scenario/TrackInput.h"
 #include "sim/Engine.h"
@@ -84,6 +86,10 @@ class ClosedFormModel : public Engine {
   Eigen::VectorXd accelerationsAt(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                   const RailInputs& frozen) override;
   void setForceGroupEnabled(const std::string& group, bool enabled) override;
+  /// The clearance elements' deflections (ElementLaw::Clearance, in element order).
+  int numWitnesses() const override { return static_cast<int>(clearance_elements_.size()); }
+  void witnesses(double t, const Eigen::VectorXd& y, Eigen::VectorXd& w) override;
+  std::vector<double> inputKinkTimes(double t_end) const override { return track_.kinkTimes(t_end); }
 
   /// Full evaluation at (t, q, qd) with the scenario's inputs at t, or, when
   /// `frozen` is given, with those inputs held still (zero rates).
@@ -95,6 +101,8 @@ class ClosedFormModel : public Engine {
   Eigen::Matrix<double, kN, 1> generalizedForces(const Evaluation& ev) const;
 
   Eigen::Matrix<double, kN, kN> massMatrix(const Eigen::Ref<const Eigen::VectorXd>& q) const;
+  /// The block structure the accelerations are solved with (closedform/MassBlocks.h).
+  const MassBlocks& massBlocks() const { return mass_blocks_; }
 
   const std::vector<Element>& elements() const { return elements_; }
   int elementIndex(const std::string& name) const;   // throws for an unknown name
@@ -122,6 +130,12 @@ class ClosedFormModel : public Engine {
   bool gravity_on_ = true;
   double vertical_c_ = 0.0;
   std::vector<std::string> channel_names_;
+  std::array<int, channels::kChannelElements> channel_elements_{};
+  std::vector<int> clearance_elements_;   // the witnesses' elements   // element of each channel element
+  /// The block structure of M (block diagonal by body in the paper variant; the corrected
+  /// variant couples the car body and the bolsters), found once from the generated M.
+  MassBlocks findMassBlocks() const;
+  MassBlocks mass_blocks_;
   mutable long evaluations_ = 0;
 };
 

@@ -6,49 +6,66 @@
 
 namespace railcar::channels {
 
+namespace {
+// indices into channelElementNames()
+enum : int {
+  kCpFrontLeft = 0, kCpFrontRight, kCpRearLeft, kCpRearRight,
+  kSbFrontLeft, kSbFrontRight, kSbRearLeft, kSbRearRight,
+  kLatFrontFwd, kLatFrontAft, kLatRearFwd, kLatRearAft,
+  kGibFrontLeft, kGibFrontRight, kGibRearLeft, kGibRearRight,
+  kWheel0, kBottomFrontLeft = kWheel0 + 8, kBottomFrontRight, kBottomRearLeft, kBottomRearRight, kEnd
+};
+static_assert(kEnd == kChannelElements);
+}  // namespace
+
+const std::array<const char*, kChannelElements>& channelElementNames() {
+  static const std::array<const char*, kChannelElements> names = {
+      "cp_front_left", "cp_front_right", "cp_rear_left", "cp_rear_right",
+      "sb_front_left", "sb_front_right", "sb_rear_left", "sb_rear_right",
+      "lat_front_fwd", "lat_front_aft", "lat_rear_fwd", "lat_rear_aft",
+      "gib_front_left", "gib_front_right", "gib_rear_left", "gib_rear_right",
+      "track_front_lead_left", "track_front_lead_right", "track_front_trail_left", "track_front_trail_right",
+      "track_rear_lead_left", "track_rear_lead_right", "track_rear_trail_left", "track_rear_trail_right",
+      "bottom_front_left", "bottom_front_right", "bottom_rear_left", "bottom_rear_right"};
+  return names;
+}
+
 void assembleChannels(const ChannelInputs& in, std::vector<double>& out) {
   const double g = units::kGravity_in_per_s2;
+  const std::vector<std::string>& names = standardNames();
   out.clear();
-  out.reserve(standardNames().size());
-  // coordinates, angles in degrees
-  for (std::size_t i = 0; i < coordinateNames().size(); ++i) {
-    const bool angle = coordinateNames()[i].find("_deg") != std::string::npos;
-    out.push_back(angle ? in.q[i] * units::kDegPerRad : in.q[i]);
-  }
-  auto F = [&](const std::string& name) { return in.element(name).spring_force_lb; };
+  out.reserve(names.size());
+  // coordinates, angles in degrees (which ones: from the names, once)
+  static const std::array<bool, 27> angle = [] {
+    std::array<bool, 27> a{};
+    for (std::size_t i = 0; i < a.size(); ++i) a[i] = coordinateNames()[i].find("_deg") != std::string::npos;
+    return a;
+  }();
+  for (std::size_t i = 0; i < angle.size(); ++i) out.push_back(angle[i] ? in.q[i] * units::kDegPerRad : in.q[i]);
+  auto F = [&](int k) { return in.elements[k].spring_force_lb; };
   auto clip = [](double x) { return x > 0.0 ? x : 0.0; };
   // CPLATE: net reaction of the plate's two springs, compression positive, 0 while separated
-  for (const char* end : {"front", "rear"}) {
-    const std::string e = end;
-    out.push_back(clip(-(F("cp_" + e + "_left") + F("cp_" + e + "_right"))));
-  }
-  const char* bearings[4] = {"sb_front_left", "sb_front_right", "sb_rear_left", "sb_rear_right"};
-  for (const char* n : bearings) out.push_back(-F(n));                 // DELGAP reactions
-  for (const char* n : bearings) out.push_back(in.element(n).g_in);    // side-bearing clearances
+  out.push_back(clip(-(F(kCpFrontLeft) + F(kCpFrontRight))));
+  out.push_back(clip(-(F(kCpRearLeft) + F(kCpRearRight))));
+  for (int k = kSbFrontLeft; k <= kSbRearRight; ++k) out.push_back(-F(k));                  // DELGAP reactions
+  for (int k = kSbFrontLeft; k <= kSbRearRight; ++k) out.push_back(in.elements[k].g_in);    // side-bearing clearances
   // CAL: lateral force of the truck on the bolster from the lateral springs and the gibs
   // (the paper leaves out the dampers), positive toward +x
-  for (const char* end : {"front", "rear"}) {
-    const std::string e = end;
-    out.push_back(-(F("lat_" + e + "_fwd") + F("lat_" + e + "_aft") - F("gib_" + e + "_left") +
-                    F("gib_" + e + "_right")));
-  }
-  const char* wheels[8] = {"track_front_lead_left", "track_front_lead_right", "track_front_trail_left",
-                           "track_front_trail_right", "track_rear_lead_left", "track_rear_lead_right",
-                           "track_rear_trail_left", "track_rear_trail_right"};
-  for (const char* n : wheels) out.push_back(clip(-F(n)));
+  out.push_back(-(F(kLatFrontFwd) + F(kLatFrontAft) - F(kGibFrontLeft) + F(kGibFrontRight)));
+  out.push_back(-(F(kLatRearFwd) + F(kLatRearAft) - F(kGibRearLeft) + F(kGibRearRight)));
+  for (int k = 0; k < 8; ++k) out.push_back(clip(-F(kWheel0 + k)));   // lead/trail left/right, front then rear
   // CAL two-wheel totals: the spring forces summed, then clipped (listing CAL 000679-000688)
-  out.push_back(clip(-(F(wheels[0]) + F(wheels[2]))));
-  out.push_back(clip(-(F(wheels[1]) + F(wheels[3]))));
-  out.push_back(clip(-(F(wheels[4]) + F(wheels[6]))));
-  out.push_back(clip(-(F(wheels[5]) + F(wheels[7]))));
+  out.push_back(clip(-(F(kWheel0 + 0) + F(kWheel0 + 2))));
+  out.push_back(clip(-(F(kWheel0 + 1) + F(kWheel0 + 3))));
+  out.push_back(clip(-(F(kWheel0 + 4) + F(kWheel0 + 6))));
+  out.push_back(clip(-(F(kWheel0 + 5) + F(kWheel0 + 7))));
   // spring-group compressions from the free length, RF, RR, LF, LR
-  for (const char* n : {"bottom_front_right", "bottom_rear_right", "bottom_front_left", "bottom_rear_left"})
-    out.push_back(in.travel_to_solid_in - in.element(n).g_in);
+  for (int k : {kBottomFrontRight, kBottomRearRight, kBottomFrontLeft, kBottomRearLeft})
+    out.push_back(in.travel_to_solid_in - in.elements[k].g_in);
   // switches delta1..delta12
-  for (const char* n : {"sb_front_left", "sb_front_right", "sb_rear_left", "sb_rear_right", "gib_front_left",
-                        "gib_front_right", "gib_rear_left", "gib_rear_right", "bottom_front_left",
-                        "bottom_front_right", "bottom_rear_left", "bottom_rear_right"})
-    out.push_back(in.element(n).engaged ? 1.0 : 0.0);
+  for (int k : {kSbFrontLeft, kSbFrontRight, kSbRearLeft, kSbRearRight, kGibFrontLeft, kGibFrontRight,
+                kGibRearLeft, kGibRearRight, kBottomFrontLeft, kBottomFrontRight, kBottomRearLeft, kBottomRearRight})
+    out.push_back(in.elements[k].engaged ? 1.0 : 0.0);
   for (double a : in.t5000_accel_in_per_s2) out.push_back(a / g);
   out.push_back(in.cg_lateral_accel_in_per_s2 / g);
   out.push_back(in.cg_vertical_accel_in_per_s2 / g);
@@ -57,9 +74,9 @@ void assembleChannels(const ChannelInputs& in, std::vector<double>& out) {
   out.push_back(in.potential_energy_in_lb);
   out.push_back(in.dissipated_energy_in_lb);
   out.push_back(in.input_work_in_lb);
-  if (out.size() != standardNames().size())
+  if (out.size() != names.size())
     throw Error("channels: assembled " + std::to_string(out.size()) + " values for " +
-                std::to_string(standardNames().size()) + " channels");
+                std::to_string(names.size()) + " channels");
 }
 
 }  // namespace railcar::channels

@@ -3,7 +3,6 @@
 // quantities. Both engines fill a ChannelInputs and call assembleChannels(),
 // so every channel means the same thing whichever engine computed it.
 #include <array>
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -19,9 +18,17 @@ struct ElementState {
   bool engaged = false;
 };
 
+/// The elements the standard channels read, in the order of ChannelInputs::elements: center
+/// plates, side bearings, lateral suspension (the closed form's lumped pair per side frame),
+/// gibs, wheels, bottoming; the closed-form element names (docs/model.md).
+inline constexpr int kChannelElements = 28;
+const std::array<const char*, kChannelElements>& channelElementNames();
+
 struct ChannelInputs {
   std::array<double, 27> q{};   // paper coordinates q1..q27 (in, rad)
-  std::function<ElementState(const std::string& element)> element;
+  /// The state of each element of channelElementNames(), same order (engines map their elements
+  /// to this list once, at construction: no look-up by name per sample).
+  std::array<ElementState, kChannelElements> elements{};
   double travel_to_solid_in = 0.0;              // TL: spring-group compression = TL - g_bottoming
   /// T5000 points: front/rear vertical, front/rear roof lateral, front/rear floor lateral (in/s^2)
   std::array<double, 6> t5000_accel_in_per_s2{};

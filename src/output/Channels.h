@@ -67,9 +67,13 @@ inline const std::vector<std::string>& derivedNames() {
   return names;
 }
 
-inline std::vector<std::string> standardNames() {
-  std::vector<std::string> all = coordinateNames();
-  all.insert(all.end(), derivedNames().begin(), derivedNames().end());
+// The coordinates, then the derived channels (built once: the output path asks for it per sample).
+inline const std::vector<std::string>& standardNames() {
+  static const std::vector<std::string> all = [] {
+    std::vector<std::string> v = coordinateNames();
+    v.insert(v.end(), derivedNames().begin(), derivedNames().end());
+    return v;
+  }();
   return all;
 }
 

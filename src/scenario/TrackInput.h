@@ -22,6 +22,8 @@ class TrackInput {
   /// Rail-joint passing frequency V/RL of the vehicle's rail length, Hz: the fundamental
   /// of the C-5 input |sin(omega t)|, omega = pi V / RL.
   double jointPassingFrequency_hz() const { return joint_passing_hz_; }
+  /// Times in (0, t_end) where the inputs have a kink (Track::kinkTimes), sorted.
+  std::vector<double> kinkTimes(double t_end) const { return track_->kinkTimes(t_end); }
   const Track& track() const { return *track_; }
 
  private:

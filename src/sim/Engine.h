@@ -60,6 +60,20 @@ class Engine {
   /// Throws railcar::Error for an unknown group.
   virtual void setForceGroupEnabled(const std::string& group, bool enabled) = 0;
 
+  // ---- event location (issue 16, docs/numerics.md "Event location")
+
+  /// Number of witness functions: one per element whose force switches (a clearance that closes
+  /// and opens, a compression-only contact that separates); 0 if the engine has none.
+  virtual int numWitnesses() const { return 0; }
+
+  /// The witnesses at (t, y): each switching element's deflection g (in), whose sign change is
+  /// the switch (closed while g < 0), in a fixed order of numWitnesses() entries.
+  virtual void witnesses(double /*t*/, const Eigen::VectorXd& /*y*/, Eigen::VectorXd& w) { w.resize(0); }
+
+  /// Times in (0, t_end) where the engine's rail inputs have a kink (TrackInput::kinkTimes),
+  /// sorted: the integrator's breakpoints when it locates events.
+  virtual std::vector<double> inputKinkTimes(double /*t_end*/) const { return {}; }
+
 };
 
 }  // namespace railcar

@@ -208,6 +208,10 @@ RunResult simulate(Engine& engine, const Scenario& scenario, const IntegratorOpt
   std::vector<double> breakpoints;
   for (double t : scenario.track.breakpoints_s())
     if (t < t_end) breakpoints.push_back(t);
+  if (options.locate_events && options.kind == IntegratorKind::DormandPrince45) {
+    // the rail inputs' kinks: no step straddles one (docs/numerics.md "Event location")
+    for (double t : engine.inputKinkTimes(t_end)) breakpoints.push_back(t);
+  }
   if (ss.enabled || control.end_on_whole_cycles) {
     // land on every cycle boundary, so a settled run ends exactly on one
     for (long c = 1; static_cast<double>(c) * period < t_end - 1e-9 * period; ++c)
@@ -274,7 +278,15 @@ RunResult simulate(Engine& engine, const Scenario& scenario, const IntegratorOpt
       solver::AdaptiveOptions ao;
       ao.relative_tolerance = options.relative_tolerance;
       ao.absolute_tolerance = options.absolute_tolerance;
-      stats = solver::integrateDopri5(f, result.initial_state, grid, ao, breakpoints, observer, step_observer);
+      solver::EventFunctions events;
+      if (options.locate_events) {
+        events.count = engine.numWitnesses();
+        events.evaluate = [&engine](double t, const Eigen::VectorXd& y, Eigen::VectorXd& w) {
+          engine.witnesses(t, y, w);
+        };
+      }
+      stats = solver::integrateDopri5(f, result.initial_state, grid, ao, breakpoints, observer, step_observer,
+                                      events);
     }
   } catch (const solver::ProgressError& e) {
     // the guard of docs/reliability.md "Run guards": name what usually makes a run this stiff
@@ -301,6 +313,8 @@ RunResult simulate(Engine& engine, const Scenario& scenario, const IntegratorOpt
   if (progress && stats.stopped_early) progress(1.0, stats.t_final);
   result.steps = stats.steps;
   result.rejected_steps = stats.rejected_steps;
+  result.events = stats.events;
+  result.event_restarts = stats.event_restarts;
   result.evaluations = engine.evaluationCount() - evals_before;
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

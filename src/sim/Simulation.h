@@ -22,6 +22,11 @@ struct IntegratorOptions {
   double rk4_step_s = 1.0e-4;          // fixed step of RK4 (docs/numerics.md)
   double relative_tolerance = 1.0e-7;  // adaptive method (docs/numerics.md)
   double absolute_tolerance = 1.0e-9;  // in the state's units (in, rad, in/s, rad/s)
+  /// dopri5 locates the switches of the engine's clearances (Engine::witnesses), ends a step at
+  /// each and stops at the rail inputs' kinks (docs/numerics.md "Event location"). Off by
+  /// default: it removes most rejected steps, but the rocking run's energy balance at rtol 1e-9
+  /// is worse with it (an open finding of issue 16, docs/performance.md).
+  bool locate_events = false;
 };
 
 /// Called now and then with the fraction done (0..1) and the simulated time.
@@ -83,6 +88,8 @@ struct RunResult {
   long evaluations = 0;                // derivative() calls during the run
   long steps = 0;                      // accepted integration steps
   long rejected_steps = 0;
+  long events = 0;                     // clearance switches located (steps ended at one)
+  long event_restarts = 0;             // trial steps cut back to a switch
   double wall_time_s = 0.0;
 };
 

@@ -1,11 +1,13 @@
 #include "simbody/SimbodyModel.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/Error.h"
 #include "model/EquilibriumHints.h"
 #include "core/Units.h"
 #include "model/WedgeDamping.h"
+#include "model/SwitchingElements.h"
 #include "output/ChannelAssembly.h"
 #include "output/Channels.h"
 #include "scenario/FreightElements.h"
@@ -297,6 +299,11 @@ void SimbodyModel::build(const VehicleParameters& v, const Scenario& scenario, D
   state_.updQ() = 0;
   state_.updU() = 0;
   system_.realize(state_, Stage::Position);
+  mobod_qu_index_.clear();   // each mobilizer's first q and u in the state (setPaperState)
+  for (MobilizedBodyIndex i(0); i < matter_.getNumBodies(); ++i) {
+    const MobilizedBody& mb = matter_.getMobilizedBody(i);
+    mobod_qu_index_.emplace_back(int(mb.getFirstQIndex(state_)), int(mb.getFirstUIndex(state_)));
+  }
   for (const Element* e : elements_) const_cast<Element*>(e)->setFreeConfiguration(state_);
   system_.realize(state_, Stage::Velocity);
   for (int k = 0; k < int(elements_.size()); ++k) {
@@ -304,6 +311,30 @@ void SimbodyModel::build(const VehicleParameters& v, const Scenario& scenario, D
     for (int j = 0; j < int(r.deflections.size()); ++j)
       if (!deflection_index_.emplace(r.deflections[j].name, std::make_pair(k, j)).second)
         throw Error("simbody: duplicate element name " + r.deflections[j].name);
+  }
+  for (const auto& [name, at] : deflection_index_)   // the witnesses, in element order
+    if (switchesAtZeroDeflection(name, v)) witness_deflections_.push_back(at);
+  std::sort(witness_deflections_.begin(), witness_deflections_.end());
+  // where the channels find each element's state (output/ChannelAssembly.h), once
+  for (int c = 0; c < channels::kChannelElements; ++c) {
+    const std::string name = channels::channelElementNames()[c];
+    auto at = [&](const std::string& n) {
+      const auto it = deflection_index_.find(n);
+      if (it == deflection_index_.end()) throw Error("simbody: unknown element '" + n + "'");
+      return it->second;
+    };
+    ChannelElementSource& src = channel_elements_[c];
+    // the closed-form model lumps each lateral spring pair (one per side frame) into one
+    // element "lat_END_fwd|aft"; here the two springs are separate elements: sum them
+    if (name.rfind("lat_", 0) == 0 && name.find("_left_") == std::string::npos) {
+      const auto cut = name.rfind('_');
+      const std::string stem = name.substr(0, cut), pos = name.substr(cut);
+      src.a = at(stem + "_left" + pos);
+      src.b = at(stem + "_right" + pos);
+      src.pair = true;
+    } else {
+      src.a = at(name);
+    }
   }
 }
 
@@ -313,6 +344,14 @@ void SimbodyModel::setPaperState(double t, const Eigen::Ref<const Eigen::VectorX
                                  const Eigen::Ref<const Eigen::VectorXd>& qd) {
   State& s = state_;
   s.setTime(t);
+  // one write of all q and u (the per-mobilizer setters would invalidate the state each time)
+  Vector& Qv = s.updQ();
+  Vector& Uv = s.updU();
+  auto set = [&](const MobilizedBody& mb, int k, double qv, double uv) {
+    const std::pair<int, int>& first = mobod_qu_index_[mb.getMobilizedBodyIndex()];
+    Qv[first.first + k] = qv;
+    Uv[first.second + k] = uv;
+  };
   // car body: yaw and roll pins carry the frame A (at (X, 0, Z) from the free CG), the car
   // slides by sl along A's longitudinal axis e_y and pitches: CG = A + sl e_y
   const Vec3 thC = anglesAt(q, PSI1), thdC = anglesAt(qd, PSI1);
@@ -325,43 +364,26 @@ void SimbodyModel::setPaperState(double t, const Eigen::Ref<const Eigen::VectorX
   const double sl_dot = (v_cg[1] - sl * we[1]) / e_y[1];
   const Vec3 p_A(cg[0] - sl * e_y[0], 0.0, cg[2] - sl * e_y[2]);       // from the free CG
   const Vec3 v_A(v_cg[0] - sl * we[0] - sl_dot * e_y[0], 0.0, v_cg[2] - sl * we[2] - sl_dot * e_y[2]);
-  car_x_.setOneQ(s, 0, p_A[0]);
-  car_x_.setOneU(s, 0, v_A[0]);
-  car_z_.setOneQ(s, 0, p_A[2]);
-  car_z_.setOneU(s, 0, v_A[2]);
-  car_yaw_.setOneQ(s, 0, thC[2]);
-  car_yaw_.setOneU(s, 0, thdC[2]);
-  car_roll_.setOneQ(s, 0, thC[1]);
-  car_roll_.setOneU(s, 0, thdC[1]);
-  car_slide_.setOneQ(s, 0, sl);
-  car_slide_.setOneU(s, 0, sl_dot);
-  car_.setOneQ(s, 0, thC[0]);
-  car_.setOneU(s, 0, thdC[0]);
+  set(car_x_, 0, p_A[0], v_A[0]);
+  set(car_z_, 0, p_A[2], v_A[2]);
+  set(car_yaw_, 0, thC[2], thdC[2]);
+  set(car_roll_, 0, thC[1], thdC[1]);
+  set(car_slide_, 0, sl, sl_dot);
+  set(car_, 0, thC[0], thdC[0]);
   // trucks: absolute lateral, vertical and XYZ angles
   for (int i = 0; i < 2; ++i) {
     const int b = truckBase(i);
-    truck_x_[i].setOneQ(s, 0, -q[b]);
-    truck_x_[i].setOneU(s, 0, -qd[b]);
-    truck_z_[i].setOneQ(s, 0, q[b + 1]);
-    truck_z_[i].setOneU(s, 0, qd[b + 1]);
+    set(truck_x_[i], 0, -q[b], -qd[b]);
+    set(truck_z_[i], 0, q[b + 1], qd[b + 1]);
     const Vec3 th = anglesAt(q, b + 2), thd = anglesAt(qd, b + 2);
-    for (int k = 0; k < 3; ++k) {
-      truck_[i].setOneQ(s, k, th[k]);
-      truck_[i].setOneU(s, k, thd[k]);
-    }
+    for (int k = 0; k < 3; ++k) set(truck_[i], k, th[k], thd[k]);
   }
   const Vec3 pF = fromPaper(q[X6], q[Y6], q[Z6]), vF = fromPaper(qd[X6], qd[Y6], qd[Z6]);
-  for (int k = 0; k < 3; ++k) {
-    freight_.setOneQ(s, k, pF[k]);
-    freight_.setOneU(s, k, vF[k]);
-  }
+  for (int k = 0; k < 3; ++k) set(freight_, k, pF[k], vF[k]);
   for (std::size_t j = 0; j < freight_more_.size(); ++j) {   // further freight elements
     const int b = freightBase(j);
     const Vec3 p = fromPaper(q[b], q[b + 1], q[b + 2]), v = fromPaper(qd[b], qd[b + 1], qd[b + 2]);
-    for (int k = 0; k < 3; ++k) {
-      freight_more_[j].setOneQ(s, k, p[k]);
-      freight_more_[j].setOneU(s, k, v[k]);
-    }
+    for (int k = 0; k < 3; ++k) set(freight_more_[j], k, p[k], v[k]);
   }
   // bolsters: the paper's absolute z and angles -> slide along A's vertical at the plate
   // and Gimbal angles relative to A (closed form, exact)
@@ -383,12 +405,8 @@ void SimbodyModel::setPaperState(double t, const Eigen::Ref<const Eigen::VectorX
     const double slide = (bolster_cg_z_in_ + q[b] - P1[2] + c[2]) / e[2];
     const Vec3 v_known = vC + w_C % arm + w_C % (slide * e) - w_B % c;
     const double slide_dot = (qd[b] - v_known[2]) / e[2];
-    bolster_slide_[i].setOneQ(s, 0, slide);
-    bolster_slide_[i].setOneU(s, 0, slide_dot);
-    for (int k = 0; k < 3; ++k) {
-      bolster_[i].setOneQ(s, k, th_rel[k]);
-      bolster_[i].setOneU(s, k, thd_rel[k]);
-    }
+    set(bolster_slide_[i], 0, slide, slide_dot);
+    for (int k = 0; k < 3; ++k) set(bolster_[i], k, th_rel[k], thd_rel[k]);
   }
   // flexible car body: the joint angles follow the 27 (docs/flexible.md)
   for (int c = 0; c < nj_; ++c) segments_.set(s, c, q[kN + c], qd[kN + c]);
@@ -481,6 +499,7 @@ void SimbodyModel::paperAccelerations(const Eigen::Ref<const Eigen::VectorXd>& q
 
 Eigen::VectorXd SimbodyModel::accelerations(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
   ++evaluations_;
+  last_derivative_valid_ = false;   // derivative() marks its own point
   setPaperState(t, q, qd);
   system_.realize(state_, Stage::Acceleration);
   Eigen::VectorXd qdd;
@@ -545,10 +564,29 @@ void SimbodyModel::setZ(const Eigen::VectorXd& y) {
   for (int i = 0; i < nz; ++i) state_.updZ()[i] = y.size() > 2 * n_ + 2 + i ? y[2 * n_ + 2 + i] : 0.0;
 }
 
+void SimbodyModel::witnesses(double t, const Eigen::VectorXd& y, Eigen::VectorXd& w) {
+  const bool last = last_derivative_valid_ && t == last_derivative_t_ && y.size() == last_derivative_y_.size() &&
+                    (y.array() == last_derivative_y_.array()).all();
+  if (!last) {   // the forces at (t, y): the elements' deflections (to Dynamics, no accelerations)
+    setZ(y);
+    setPaperState(t, y.head(n_), y.segment(n_, n_));
+    system_.realize(state_, Stage::Dynamics);
+    last_derivative_valid_ = false;   // the elements' reports are no longer the last derivative's
+  }
+  w.resize(numWitnesses());
+  for (int i = 0; i < numWitnesses(); ++i) {
+    const auto& [k, j] = witness_deflections_[i];
+    w[i] = elements_[k]->last().deflections[j].g;
+  }
+}
+
 void SimbodyModel::derivative(double t, const Eigen::VectorXd& y, Eigen::VectorXd& ydot) {
   const Eigen::VectorXd q = y.head(n_), qd = y.segment(n_, n_);
   setZ(y);
   const Eigen::VectorXd qdd = accelerations(t, q, qd);
+  last_derivative_t_ = t;   // the elements' reports are at (t, y) now (witnesses())
+  last_derivative_y_ = y;
+  last_derivative_valid_ = true;
   ydot.resize(stateSize());
   ydot.head(n_) = qd;
   ydot.segment(n_, n_) = qdd;
@@ -625,19 +663,16 @@ void SimbodyModel::channels(double t, const Eigen::VectorXd& y, std::vector<doub
   const Eigen::VectorXd qdd = accelerations(t, q, qd);
   channels::ChannelInputs in;
   for (int i = 0; i < kN; ++i) in.q[i] = q[i];
-  in.element = [this](const std::string& name) {
-    // the closed-form model lumps each lateral spring pair (one per side frame) into one
-    // element "lat_END_fwd|aft"; here the two springs are separate elements: sum them
-    if (name.rfind("lat_", 0) == 0 && name.find("_left_") == std::string::npos) {
-      const auto cut = name.rfind('_');
-      const std::string stem = name.substr(0, cut), pos = name.substr(cut);
-      const DeflectionReport& l = deflection(stem + "_left" + pos);
-      const DeflectionReport& r = deflection(stem + "_right" + pos);
-      return channels::ElementState{0.5 * (l.g + r.g), l.spring_force + r.spring_force, true};
+  for (int c = 0; c < channels::kChannelElements; ++c) {
+    const ChannelElementSource& src = channel_elements_[c];
+    const DeflectionReport& a = elements_[src.a.first]->last().deflections[src.a.second];
+    if (src.pair) {   // a lateral spring pair (see channelElementSources)
+      const DeflectionReport& b = elements_[src.b.first]->last().deflections[src.b.second];
+      in.elements[c] = channels::ElementState{0.5 * (a.g + b.g), a.spring_force + b.spring_force, true};
+    } else {
+      in.elements[c] = channels::ElementState{a.g, a.spring_force, a.engaged};
     }
-    const DeflectionReport& d = deflection(name);
-    return channels::ElementState{d.g, d.spring_force, d.engaged};
-  };
+  }
   in.travel_to_solid_in = travel_to_solid_in_;
   // T5000 points: vertical (z) at the ends, lateral (paper x) at roof and floor, exact
   for (int k = 0; k < 6; ++k) {

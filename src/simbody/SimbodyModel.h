@@ -19,6 +19,7 @@
 // The engine's state y = [q; qdot; dissipated energy; input work] uses the paper's
 // coordinates q1..q27 (docs/model.md); setPaperState() and paperAccelerations() are the
 // one place that converts between them and Simbody's q, u.
+#include <array>
 #include <memory>
 #include <string>
 #include <unordered_map>
@@ -28,6 +29,7 @@
 #include <Simbody.h>
 
 #include "model/VehicleParameters.h"
+#include "output/ChannelAssembly.h"
 #include "scenario/Scenario.h"
 #include "sim/Engine.h"
 #include "simbody/CarBody.h"
@@ -64,6 +66,11 @@ class SimbodyModel : public Engine {
   Eigen::VectorXd accelerationsAt(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                   const RailInputs& frozen) override;
   void setForceGroupEnabled(const std::string& group, bool enabled) override;
+  /// The switching elements' deflections (model/SwitchingElements.h), from the last derivative()
+  /// when (t, y) is its point (the integrator asks at its last stage), else realized anew.
+  int numWitnesses() const override { return static_cast<int>(witness_deflections_.size()); }
+  void witnesses(double t, const Eigen::VectorXd& y, Eigen::VectorXd& w) override;
+  std::vector<double> inputKinkTimes(double t_end) const override { return inputs_->track().kinkTimes(t_end); }
 
   // ---- access for tests and tools
   int numMobilities() const { return matter_.getNumMobilities(); }
@@ -133,6 +140,17 @@ class SimbodyModel : public Engine {
   std::vector<SimTK::Force> element_forces_;   // the Force handle of each element, same order
   SimTK::Force gravity_;
   std::unordered_map<std::string, std::pair<int, int>> deflection_index_;
+  std::vector<std::pair<int, int>> witness_deflections_;   // (element, deflection) of each witness
+  double last_derivative_t_ = 0.0;                      // the point of the last derivative()
+  Eigen::VectorXd last_derivative_y_;
+  bool last_derivative_valid_ = false;
+  std::vector<std::pair<int, int>> mobod_qu_index_;   // first q and u index of each mobilized body
+  /// (element, deflection) of each element the standard channels read (channelElementNames()).
+  struct ChannelElementSource {
+    std::pair<int, int> a{0, 0}, b{0, 0};
+    bool pair = false;   // the sum of a lateral spring pair a + b
+  };
+  std::array<ChannelElementSource, channels::kChannelElements> channel_elements_{};
 
   // geometry (Simbody frames)
   double carbody_cg_z_in_ = 0.0, bolster_cg_z_in_ = 0.0;

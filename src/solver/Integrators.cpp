@@ -75,6 +75,51 @@ class DopriStep : public DenseStep {
   }
 };
 
+/// Whether any witness has left the side (w < 0 or not) it had in `w0`.
+bool anySwitched(const Eigen::VectorXd& w0, const Eigen::VectorXd& w) {
+  for (Eigen::Index i = 0; i < w0.size(); ++i)
+    if ((w0[i] < 0.0) != (w[i] < 0.0)) return true;
+  return false;
+}
+
+/// The earliest switch of the witnesses inside a step, given their values w0 at its start and w1
+/// at its end (some switched): a time b with a switch there and none at b - tol (Illinois'
+/// regula falsi on the earliest linear root estimate, halving when one end stalls).
+double locateSwitch(const EventFunctions& events, const DenseStep& step, const Eigen::VectorXd& w0,
+                    const Eigen::VectorXd& w1, Eigen::VectorXd& y, Eigen::VectorXd& w, long& evaluations) {
+  double a = step.t0, b = step.t1;
+  Eigen::VectorXd wa = w0, wb = w1;
+  int stalled_a = 0, stalled_b = 0;   // consecutive moves of the other end
+  while (b - a > events.time_tolerance) {
+    double tc = b;
+    for (Eigen::Index i = 0; i < w0.size(); ++i) {
+      if ((wa[i] < 0.0) == (wb[i] < 0.0)) continue;
+      double fa = wa[i], fb = wb[i];
+      if (stalled_a >= 2) fa *= 0.5;   // Illinois: the end that does not move gets half its weight
+      if (stalled_b >= 2) fb *= 0.5;
+      tc = std::min(tc, a + (b - a) * fa / (fa - fb));
+    }
+    const double margin = 0.25 * events.time_tolerance;
+    tc = std::clamp(tc, a + margin, b - margin);
+    if (stalled_a >= 4 || stalled_b >= 4) tc = 0.5 * (a + b);   // safeguard: bisect
+    step.stateAt(tc, y);
+    events.evaluate(tc, y, w);
+    ++evaluations;
+    if (anySwitched(wa, w)) {
+      b = tc;
+      wb = w;
+      ++stalled_a;
+      stalled_b = 0;
+    } else {
+      a = tc;
+      wa = w;
+      ++stalled_b;
+      stalled_a = 0;
+    }
+  }
+  return b;
+}
+
 }  // namespace
 
 IntegrationStats integrateRK4(const OdeFunction& f, const Eigen::VectorXd& y0, const OutputGrid& grid,
@@ -139,7 +184,8 @@ IntegrationStats integrateRK4(const OdeFunction& f, const Eigen::VectorXd& y0, c
 
 IntegrationStats integrateDopri5(const OdeFunction& f, const Eigen::VectorXd& y0, const OutputGrid& grid,
                                  const AdaptiveOptions& opt, const std::vector<double>& breakpoints,
-                                 const Observer& observer, const StepObserver& step_observer) {
+                                 const Observer& observer, const StepObserver& step_observer,
+                                 const EventFunctions& events) {
   // Butcher tableau of Dormand & Prince (1980).
   constexpr double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
   constexpr double a21 = 1.0 / 5;
@@ -176,6 +222,14 @@ IntegrationStats integrateDopri5(const OdeFunction& f, const Eigen::VectorXd& y0
   dense.y_end = &y_new;
   f(t, y, k1);
   ++stats.evaluations;
+  // event location: the witnesses at the last accepted state and at the trial step's end
+  const bool locate = events.count > 0;
+  Eigen::VectorXd w_old, w_new, w_tmp, y_tmp;
+  if (locate) {
+    events.evaluate(t, y, w_old);
+    ++stats.witness_evaluations;
+  }
+  double h_resume = 0.0;   // the step a cut-back trial step had, resumed after the switch
   int k_out = 1;
   const int n_out = grid.count();
   const double t_end = grid.t_end;
@@ -188,6 +242,8 @@ IntegrationStats integrateDopri5(const OdeFunction& f, const Eigen::VectorXd& y0
     if (opt.max_step > 0.0) h = std::min(h, opt.max_step);
     bool lands = false;
     if (t + h >= stop - 1e-12 * std::max(1.0, std::fabs(stop))) {
+      // with event location, the step after a breakpoint resumes the controller's step
+      if (locate && stop < t_end) h_resume = std::max(h_resume, h);
       h = stop - t;
       lands = true;
     }
@@ -230,13 +286,32 @@ IntegrationStats integrateDopri5(const OdeFunction& f, const Eigen::VectorXd& y0
       ++stats.rejected_steps;
       continue;
     }
+    // dense output coefficients (of the trial step: also where a switch inside it is located)
+    r1 = y;
+    r2 = y_new - y;
+    r3 = h * k1 - r2;
+    r4 = r2 - h * k7 - r3;
+    r5 = h * (d1 * k1 + d3 * k3 + d4 * k4 + d5 * k5 + d6 * k6 + d7 * k7);
+    bool event_at_end = false;
+    if (locate) {
+      events.evaluate(t_end_stage, y_new, w_new);   // where k7 was evaluated (engines may reuse it)
+      ++stats.witness_evaluations;
+      if (anySwitched(w_old, w_new)) {
+        dense.t0 = t;
+        dense.t1 = t_new;
+        const double te = locateSwitch(events, dense, w_old, w_new, y_tmp, w_tmp, stats.witness_evaluations);
+        if (te < t_new - events.time_tolerance && te - t > events.time_tolerance) {
+          // take the step again, to end just past the switch: no step straddles it
+          h_resume = std::max(h_resume, err_norm <= 1.0 ? h : h * std::max(0.2, 0.9 * std::pow(err_norm, -0.2)));
+          h = te - t;
+          ++stats.event_restarts;
+          continue;
+        }
+        event_at_end = true;
+      }
+    }
     if (err_norm <= 1.0) {
-      // dense output coefficients, then report every output time inside (t, t_new]
-      r1 = y;
-      r2 = y_new - y;
-      r3 = h * k1 - r2;
-      r4 = r2 - h * k7 - r3;
-      r5 = h * (d1 * k1 + d3 * k3 + d4 * k4 + d5 * k5 + d6 * k6 + d7 * k7);
+      // report every output time inside (t, t_new]
       bool go_on = true;
       if (step_observer) {
         dense.t0 = t;
@@ -257,6 +332,10 @@ IntegrationStats integrateDopri5(const OdeFunction& f, const Eigen::VectorXd& y0
       t = t_new;
       y = y_new;
       checkFinite(y, t);
+      if (locate) {
+        w_old.swap(w_new);
+        if (event_at_end) ++stats.events;
+      }
       if (!go_on) {
         if (stats.t_final < t) {
           observer(t, y);
@@ -279,6 +358,10 @@ IntegrationStats integrateDopri5(const OdeFunction& f, const Eigen::VectorXd& y0
         ++stats.evaluations;
       }
       h *= fac;
+      if (h_resume > 0.0) {   // past a located switch: back to the step the controller had chosen
+        h = std::max(h, h_resume);
+        h_resume = 0.0;
+      }
     } else {
       ++stats.rejected_steps;
       h *= std::max(0.2, 0.9 * std::pow(err_norm, -0.2));

@@ -58,9 +58,22 @@ class ProgressError : public Error {
   using Error::Error;
 };
 
+/// Witness functions of a model's switches (docs/numerics.md "Event location"): w_i(t, y) changes
+/// sign exactly where the right-hand side switches (a clearance closes or opens: w = its gap).
+/// dopri5 locates each sign change on its dense output to within `time_tolerance` and restarts
+/// the step there, so that no step straddles a switch.
+struct EventFunctions {
+  int count = 0;                       // number of witnesses (0: no event location)
+  std::function<void(double t, const Eigen::VectorXd& y, Eigen::VectorXd& w)> evaluate;
+  double time_tolerance = 1e-7;        // s: the located switch lies within this after the step's end
+};
+
 struct IntegrationStats {
   long steps = 0;
-  long rejected_steps = 0;
+  long rejected_steps = 0;             // by the error control
+  long events = 0;                     // switches located (steps ended at a sign change)
+  long event_restarts = 0;             // trial steps cut back to a located switch
+  long witness_evaluations = 0;
   long evaluations = 0;
   bool stopped_early = false;   // the step observer ended the run
   double t_final = 0.0;         // time of the last state reported
@@ -83,8 +96,12 @@ struct AdaptiveOptions {
 /// Dormand-Prince 5(4) with PI step-size control and 4th-order dense output.
 /// Throws railcar::Error on a non-finite state, ProgressError on a step below 1e-14 max(1, t) s or more
 /// than maxEvaluations(grid) evaluations.
+/// With `events` (count > 0): every trial step's end is checked for sign changes of the
+/// witnesses; the earliest is located on the step's dense output (Illinois' regula falsi) and the
+/// step is taken again to end just past it (an event restart, not a rejection).
 IntegrationStats integrateDopri5(const OdeFunction& f, const Eigen::VectorXd& y0, const OutputGrid& grid,
                                  const AdaptiveOptions& options, const std::vector<double>& breakpoints,
-                                 const Observer& observer, const StepObserver& step_observer = {});
+                                 const Observer& observer, const StepObserver& step_observer = {},
+                                 const EventFunctions& events = {});
 
 }  // namespace railcar::solver

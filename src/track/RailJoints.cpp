@@ -1,5 +1,6 @@
 #include "track/RailJoints.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/Error.h"
@@ -114,6 +115,40 @@ RailPoint RailJoints::geometry(double s_in) const {
   p.y_left = -spec_.lateral_to_vertical_ratio * p.z_left;    // toward the centerline
   p.dy_left = -spec_.lateral_to_vertical_ratio * p.dz_left;
   return p;
+}
+
+}  // namespace railcar
+
+namespace railcar {
+
+void RailJoints::appendKinkTimes(double t_end, std::vector<double>& times) const {
+  if (!(spec_.amplitude_in > 0.0)) return;
+  const double t_stop = spec_.input_end_s > 0.0 ? std::min(t_end, spec_.input_end_s) : t_end;
+  auto add = [&](double t) {
+    if (t > 0.0 && t < t_stop) times.push_back(t);
+  };
+  if (spec_.amplitude_ramp_in_per_s > 0.0) add(spec_.amplitude_in / spec_.amplitude_ramp_in_per_s);   // ramp ends
+  // the kinks of f(u) in rails u (period 1): rectified_sine's cusps at whole u, half_cosine's dip
+  // ends at whole u -+ l/2; versine is smooth (f and f' vanish at whole u)
+  std::vector<double> kinks_in_u;
+  if (spec_.shape == JointShape::RectifiedSine) kinks_in_u = {0.0};
+  if (spec_.shape == JointShape::HalfCosine) {
+    const double l = spec_.joint_length_in / rail_length_in_;
+    kinks_in_u = {-0.5 * l, 0.5 * l};
+  }
+  if (kinks_in_u.empty() || !(omega_ > 0.0)) return;
+  const double pi = units::kPi;
+  for (int i = 0; i < 8; ++i) {   // each wheel: arg = omega t - phase = pi u (addInputs)
+    const int axle = i / 2;
+    const double phase = (i % 2 == 0) ? axle_phase_[axle] : axle_phase_[axle] + right_phase_;
+    const double u_first = -phase / pi, u_last = (omega_ * t_stop - phase) / pi;
+    for (double k = std::floor(u_first) - 1.0; k <= u_last + 1.0; k += 1.0)
+      for (double du : kinks_in_u) {
+        const double u = k + du;
+        if (spec_.cycles > 0 && (u < 0.0 || u > spec_.cycles)) continue;   // smooth outside the cycles
+        add((pi * u + phase) / omega_);
+      }
+  }
 }
 
 }  // namespace railcar

@@ -26,6 +26,9 @@ class RailJoints : public TrackSource {
   RailJoints(const RailJointsSpec& spec, const VehicleParameters& vehicle, const WheelBase& wheels);
   void addInputs(double t, RailInputs& in) const override;
   RailPoint geometry(double s_in) const override;
+  /// The cusps of rectified_sine and the ends of each half_cosine dip at each wheel, the end
+  /// of the amplitude ramp and of the joints' cycles.
+  void appendKinkTimes(double t_end, std::vector<double>& times) const override;
 
   double omega_rad_per_s() const { return omega_; }
 

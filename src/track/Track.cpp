@@ -1,6 +1,7 @@
 #include "track/Track.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "track/MeasuredTrack.h"
 #include "track/Perturbation.h"
@@ -40,6 +41,21 @@ RailPoint Track::geometry(double s_in) const {
     sum.dz_left += p.dz_left; sum.dz_right += p.dz_right; sum.dy_left += p.dy_left; sum.dy_right += p.dy_right;
   }
   return sum;
+}
+
+}  // namespace railcar
+
+namespace railcar {
+
+std::vector<double> Track::kinkTimes(double t_end) const {
+  std::vector<double> times;
+  for (const auto& s : sources_) s->appendKinkTimes(t_end, times);
+  std::sort(times.begin(), times.end());
+  // one breakpoint for kinks closer than round-off (in-phase rails: left and right together)
+  times.erase(std::unique(times.begin(), times.end(),
+                          [](double a, double b) { return b - a <= 1e-12 * std::max(1.0, std::fabs(b)); }),
+              times.end());
+  return times;
 }
 
 }  // namespace railcar

@@ -23,6 +23,8 @@ class Track {
   RailInputs at(double t) const;
   /// The summed geometry at distance s (leading axle at s = 0 when t = 0).
   RailPoint geometry(double s_in) const;
+  /// The sources' kink times in (0, t_end), sorted (TrackSource::appendKinkTimes).
+  std::vector<double> kinkTimes(double t_end) const;
 
   const WheelBase& wheels() const { return wheels_; }
   const std::vector<std::unique_ptr<TrackSource>>& sources() const { return sources_; }

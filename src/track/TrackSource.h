@@ -40,6 +40,10 @@ class TrackSource {
   /// The geometry at distance s (in) on this source's own coordinate, with the leading axle at
   /// s = 0 when t = 0 (measured files: shifted so). For `railcar track generate` and checks.
   virtual RailPoint geometry(double s_in) const = 0;
+  /// Appends the times in (0, t_end) where this source's inputs have a kink (their rates jump,
+  /// e.g. the cusps of |sin|): integrator breakpoints (docs/numerics.md "Event location"). None
+  /// by default (a smooth source, or one sampled on a grid fine against the steps).
+  virtual void appendKinkTimes(double /*t_end*/, std::vector<double>& /*times*/) const {}
 };
 
 /// A source that is a pure function of distance: inputs at the wheels from geometry().

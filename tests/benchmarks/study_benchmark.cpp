@@ -4,7 +4,10 @@
 // one derivative() and one channels() evaluation; and the 81-speed rocking sweep.
 // Counters (CPU time of the benchmark's thread, so that the figures mean something on a
 // loaded machine): cpu_s_per_simulated_s, evaluations_per_simulated_s, rejected_share
-// (rejected / all attempted steps), steps_per_simulated_s. Run, e.g.:
+// (rejected / all attempted steps), steps_per_simulated_s, events_per_simulated_s (clearance
+// switches located) and event_restarts_per_simulated_s (trial steps cut back to one); the
+// *_events cases run with event location (IntegratorOptions::locate_events = true; the others as
+// by default, without), on the same binary. Run, e.g.:
 //   build/tests/railcar_benchmarks --benchmark_filter='study_run/closedform' \
 //     --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 // Not part of ctest: speed is measured, never asserted.
@@ -47,9 +50,10 @@ Case studyCase(const std::string& scenario_name, railcar::DampingModel damping, 
 }
 
 void study_run(benchmark::State& state, const std::string& engine_name, const std::string& scenario_name,
-               railcar::DampingModel damping, railcar::TruckType truck) {
+               railcar::DampingModel damping, railcar::TruckType truck, bool locate_events = false) {
   const Case c = studyCase(scenario_name, damping, truck);
-  const railcar::IntegratorOptions io = railcar::defaultIntegratorOptions(engine_name);
+  railcar::IntegratorOptions io = railcar::defaultIntegratorOptions(engine_name);
+  io.locate_events = locate_events;
   railcar::RunResult r;
   double cpu = 0.0;
   for (auto _ : state) {
@@ -63,6 +67,8 @@ void study_run(benchmark::State& state, const std::string& engine_name, const st
   state.counters["cpu_s_per_simulated_s"] = cpu / static_cast<double>(state.iterations()) / T;
   state.counters["evaluations_per_simulated_s"] = static_cast<double>(r.evaluations) / T;
   state.counters["steps_per_simulated_s"] = static_cast<double>(r.steps) / T;
+  state.counters["events_per_simulated_s"] = static_cast<double>(r.events) / T;
+  state.counters["event_restarts_per_simulated_s"] = static_cast<double>(r.event_restarts) / T;
   state.counters["rejected_share"] =
       static_cast<double>(r.rejected_steps) / static_cast<double>(std::max<long>(1, r.steps + r.rejected_steps));
 }
@@ -129,6 +135,14 @@ using railcar::TruckType;
       ->MeasureProcessCPUTime()
 
 STUDY_RUNS(closedform, rocking);
+BENCHMARK_CAPTURE(study_run, closedform_rocking_viscous_events, "closedform", "rocking", DampingModel::Viscous,
+                  TruckType::ConstantDamped, true)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime();
+BENCHMARK_CAPTURE(study_run, simbody_rocking_viscous_events, "simbody", "rocking", DampingModel::Viscous,
+                  TruckType::ConstantDamped, true)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime();
 STUDY_RUNS(closedform, bounce);
 STUDY_RUNS(simbody, rocking);
 STUDY_RUNS(simbody, bounce);
