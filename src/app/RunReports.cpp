@@ -22,7 +22,12 @@ nlohmann::json runSummaryDocument(const Loaded& l, const Engine& engine, const s
                 {"freight_location", l.scenario.freight.name},
                 {"integrator", integrator_method},
                 {"rtol", io.relative_tolerance},
+                {"event_location", io.locate_events},
                 {"force_evaluations", r.evaluations},
+                {"steps", r.steps},
+                {"rejected_steps", r.rejected_steps},
+                {"events", r.events},
+                {"event_restarts", r.event_restarts},
                 {"wall_time_s", r.wall_time_s}};
   return doc;
 }
