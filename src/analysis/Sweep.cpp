@@ -13,6 +13,7 @@
 
 #include "core/Error.h"
 #include "core/NumberText.h"
+#include "engines/EngineRegistry.h"
 #include "output/Summary.h"
 #include "scenario/ScenarioLoader.h"
 

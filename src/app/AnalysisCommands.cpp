@@ -23,6 +23,7 @@
 #include "analysis/Sweep.h"
 #include "core/Error.h"
 #include "core/NumberText.h"
+#include "engines/EngineRegistry.h"
 #include "model/VehicleLoader.h"
 #include "output/CsvWriter.h"
 #include "app/UniformSampling.h"
@@ -133,8 +134,8 @@ AnalysisCommands::AnalysisCommands(CLI::App& app) : s_(std::make_unique<State>()
   s.sweep->add_option("--jobs", s.sw.jobs, "parallel runs (default: the number of cores)")
       ->check(checkedNumber(option_bounds::kJobs));
   s.sweep->add_option("--rtol", s.sw.rtol,
-                      "dopri5 relative tolerance (absolute = rtol/100); default: 1e-5 for simbody, 1e-7 for "
-                      "closedform (docs/performance.md)")
+                      "dopri5 relative tolerance (absolute = rtol/100); default: " + defaultToleranceList() +
+                          " (docs/performance.md)")
       ->check(checkedNumber(option_bounds::kRtol));
   s.sweep->add_option("--direction", s.sw.direction,
                       "up | down | both: run the speeds in order, each continuing from the previous speed's final "

@@ -9,6 +9,7 @@
 
 #include "analysis/Audit.h"
 #include "core/Error.h"
+#include "engines/EngineRegistry.h"
 #include "sim/Simulation.h"
 
 namespace railcar::app {

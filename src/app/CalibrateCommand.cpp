@@ -14,6 +14,7 @@
 #include "app/CommonOptions.h"
 #include "core/Error.h"
 #include "core/YamlReader.h"
+#include "engines/EngineRegistry.h"
 #include "output/CsvWriter.h"
 #include "scenario/ScenarioLoader.h"
 #include "validation/Calibration.h"
@@ -54,10 +55,10 @@ CLI::App* addCalibrateCommand(CLI::App& app, CalibrateOptions& o) {
   cmd->add_option("--out", o.out, "output directory: DIR/vehicle.yaml (calibrated) and DIR/calibration.json")->required();
   cmd->add_option("--vehicle", o.vehicle, "vehicle file to start from (default: models/boxcar70.yaml)");
   cmd->add_option("--engine", o.engine, "engine that runs the model (closedform: about 0.5 s per 15-s run)")
-      ->check(CLI::IsMember({"closedform", "simbody"}))
+      ->check(CLI::IsMember(engineNames()))
       ->capture_default_str();
   cmd->add_option("--closedform-variant", o.closedform_variant, "paper | corrected (docs/crosscheck.md)")
-      ->check(CLI::IsMember({"paper", "corrected"}))
+      ->check(CLI::IsMember(engineOption("closedform_variant").values))
       ->capture_default_str();
   cmd->add_option("--jobs", o.jobs, "threads for the finite differences (default: all cores)");
   cmd->add_option("--max-iterations", o.max_iterations, "Levenberg-Marquardt iterations before giving up")

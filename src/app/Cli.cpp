@@ -23,6 +23,7 @@
 #include "app/ValidateCommand.h"
 #include "app/CalibrateCommand.h"
 #include "core/Error.h"
+#include "engines/EngineRegistry.h"
 #include "output/CsvWriter.h"
 #include "output/FiniteJson.h"
 #include "output/Summary.h"

@@ -11,6 +11,7 @@
 #include "app/OptionBounds.h"
 #include "core/Error.h"
 #include "core/NumberText.h"
+#include "engines/EngineRegistry.h"
 #include "model/VehicleLoader.h"
 #include "scenario/ScenarioBounds.h"
 #include "scenario/ScenarioLoader.h"
@@ -26,6 +27,12 @@ CLI::Validator checkedNumber(const NumberRange& range) {
         return "expected " + range.expected() + ", got " + text;
       },
       "NUMBER");
+}
+
+std::string engineChoices() {
+  std::string out;
+  for (const EngineInfo& e : engineRegistry()) out += (out.empty() ? "" : " | ") + e.name + " (" + e.description + ")";
+  return out;
 }
 
 void addModelOptions(CLI::App* cmd, ModelOptions& o, ModelOptionSet which) {
@@ -44,15 +51,12 @@ void addModelOptions(CLI::App* cmd, ModelOptions& o, ModelOptionSet which) {
         ->check(checkedNumber(scenario_bounds::kDuration));
   cmd->add_option("--freight-location", o.freight_location,
                   "freight element on the car body: cg | roof | front_floor (default: the scenario's)");
-  cmd->add_option("--engine", o.engine,
-                  "dynamics engine: simbody (the multibody model, docs/simbody.md) | closedform (the paper's equations, docs/model.md)")
+  cmd->add_option("--engine", o.engine, "dynamics engine: " + engineChoices())
       ->check(CLI::IsMember(engineNames()))
       ->capture_default_str();
-  cmd->add_option("--closedform-variant", o.closedform_variant,
-                  "equations of the closedform engine: paper (App. A exactly) | corrected (plus the "
-                  "second-order kinematic terms that make it agree with simbody to first order, "
-                  "docs/crosscheck.md)")
-      ->check(CLI::IsMember({"paper", "corrected"}))
+  const EngineOptionInfo& variant = engineOption("closedform_variant");
+  cmd->add_option("--closedform-variant", o.closedform_variant, variant.description)
+      ->check(CLI::IsMember(variant.values))
       ->capture_default_str();
   cmd->add_option("--carbody", o.carbody,
                   "car-body model: rigid (the paper's) | torsional-two-mass | beam (simbody only, "
@@ -112,7 +116,7 @@ std::vector<std::string> parseEngineList(const std::string& text) {
     const std::size_t comma = std::min(text.find(',', start), text.size());
     const std::string e = text.substr(start, comma - start);
     if (std::find(known.begin(), known.end(), e) == known.end() || std::find(out.begin(), out.end(), e) != out.end())
-      throw Error("--engines: expected distinct engines from closedform, simbody, separated by commas; got '" +
+      throw Error("--engines: expected distinct engines from " + engineNameList() + ", separated by commas; got '" +
                   text + "'");
     out.push_back(e);
     start = comma + 1;
@@ -129,8 +133,8 @@ void addIntegratorOptions(CLI::App* cmd, IntegratorChoice& c) {
       ->check(checkedNumber(option_bounds::kStep))
       ->capture_default_str();
   cmd->add_option("--rtol", c.rtol,
-                  "dopri5 relative tolerance (absolute = rtol/100 in in, rad); default: 1e-5 for simbody, "
-                  "1e-7 for closedform (docs/performance.md)")
+                  "dopri5 relative tolerance (absolute = rtol/100 in in, rad); default: " + defaultToleranceList() +
+                      " (docs/performance.md)")
       ->check(checkedNumber(option_bounds::kRtol));
 }
 

@@ -42,6 +42,9 @@ struct ModelOptionSet {
 /// CLI::PositiveNumber, issue 15). Ranges: scenario/ScenarioBounds.h, app/OptionBounds.h.
 CLI::Validator checkedNumber(const NumberRange& range);
 
+/// "closedform (the paper's equations, docs/model.md) | simbody (...)": the engine table, for --help.
+std::string engineChoices();
+
 void addModelOptions(CLI::App* cmd, ModelOptions& o, ModelOptionSet which);
 
 struct Loaded {

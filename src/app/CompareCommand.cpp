@@ -14,6 +14,7 @@
 #include "app/AuditCommand.h"
 #include "app/Plotting.h"
 #include "core/Error.h"
+#include "engines/EngineRegistry.h"
 #include "output/CsvWriter.h"
 #include "output/Summary.h"
 #include "sim/Simulation.h"
@@ -27,7 +28,7 @@ CLI::App* addCompareCommand(CLI::App& app, CompareOptions& o) {
   // --engine is replaced by --engines for this command
   addModelOptions(cmd, o.model, ModelOptionSet{/*speed=*/true, /*duration=*/true});
   cmd->remove_option(cmd->get_option("--engine"));
-  cmd->add_option("--engines", o.engines, "REFERENCE,OTHER engines (closedform, simbody)")->capture_default_str();
+  cmd->add_option("--engines", o.engines, "REFERENCE,OTHER engines (" + engineNameList() + ")")->capture_default_str();
   cmd->add_option("--reference-carbody", o.reference_carbody,
                   "car body of the reference run (rigid | torsional-two-mass | beam); then --engines may "
                   "name one engine for both runs, e.g. --engines simbody --carbody beam --reference-carbody "

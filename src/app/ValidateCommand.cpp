@@ -12,6 +12,7 @@
 #include "app/CommonOptions.h"
 #include "app/Plotting.h"
 #include "core/Error.h"
+#include "engines/EngineRegistry.h"
 #include "model/VehicleLoader.h"
 #include "output/CsvWriter.h"
 #include "scenario/ScenarioLoader.h"
@@ -83,7 +84,7 @@ CLI::App* addValidateCommand(CLI::App& app, ValidateOptions& o) {
                   "docs/validation.md); exit 1 only for a regression against the recorded results");
   cmd->add_option("--vehicle", o.vehicle, "vehicle file (default: models/boxcar70.yaml)");
   cmd->add_option("--engines", o.engines,
-                  "engines to validate, comma-separated (closedform, simbody); --json reports the first")
+                  "engines to validate, comma-separated (" + engineNameList() + "); --json reports the first")
       ->capture_default_str();
   cmd->add_option("--cases", o.cases, "folder of validation case files (default: models/validation)");
   cmd->add_option("--report", o.report,
@@ -93,7 +94,7 @@ CLI::App* addValidateCommand(CLI::App& app, ValidateOptions& o) {
   cmd->add_option("--jobs", o.jobs, "threads for the runs (default: all cores)");
   cmd->add_option("--closedform-variant", o.closedform_variant,
                   "equations of the closedform engine: paper | corrected (docs/crosscheck.md)")
-      ->check(CLI::IsMember({"paper", "corrected"}))
+      ->check(CLI::IsMember(engineOption("closedform_variant").values))
       ->capture_default_str();
   cmd->add_option("--carbody", o.carbody,
                   "car-body model: rigid | torsional-two-mass | beam (simbody only, docs/flexible.md); "
@@ -105,7 +106,7 @@ CLI::App* addValidateCommand(CLI::App& app, ValidateOptions& o) {
       ->check(CLI::Range(0, 1000));
   cmd->add_option("--uncertainty-engine", o.uncertainty_engine,
                   "engine that propagates the input uncertainty (closedform: about 0.5 s per 15-s run)")
-      ->check(CLI::IsMember({"closedform", "simbody"}))
+      ->check(CLI::IsMember(engineNames()))
       ->capture_default_str();
   cmd->add_flag("--no-input-uncertainty", o.no_input_uncertainty, "u_input = 0 (numerical and data uncertainty only)");
   cmd->add_option("--reading", o.readings,

@@ -4,32 +4,12 @@
 #include <algorithm>
 #include <cmath>
 
-#include "closedform/ClosedFormModel.h"
 #include "core/Error.h"
 #include "core/Units.h"
 #include "core/NumberText.h"
-#include "model/Plausibility.h"
-#include "model/VehicleLoader.h"
-#include "simbody/SimbodyEngine.h"
 #include "solver/Integrators.h"
 
 namespace railcar {
-
-const std::vector<std::string>& engineNames() {
-  static const std::vector<std::string> names = {"closedform", "simbody"};
-  return names;
-}
-
-double defaultRelativeTolerance(const std::string& engine_name) {
-  return engine_name == "simbody" ? 1.0e-5 : 1.0e-7;
-}
-
-IntegratorOptions defaultIntegratorOptions(const std::string& engine_name) {
-  IntegratorOptions o;
-  o.relative_tolerance = defaultRelativeTolerance(engine_name);
-  o.absolute_tolerance = 1e-2 * o.relative_tolerance;
-  return o;
-}
 
 const char* variantName(ClosedFormVariant v) {
   return v == ClosedFormVariant::Corrected ? "corrected" : "paper";
@@ -39,43 +19,6 @@ ClosedFormVariant parseVariant(const std::string& text, const std::string& what)
   if (text == "paper") return ClosedFormVariant::Paper;
   if (text == "corrected") return ClosedFormVariant::Corrected;
   throw Error(what + ": expected paper or corrected, got '" + text + "'");
-}
-
-namespace {
-
-std::unique_ptr<Engine> buildEngine(const std::string& engine_name, const VehicleParameters& vehicle,
-                                    const Scenario& scenario, const EngineSettings& settings) {
-  if (engine_name == "closedform") {
-    // the paper's equations know the rigid car body only (docs/flexible.md)
-    if (vehicle.carbody.model != CarBodyModel::Rigid)
-      throw InputError(vehicle.source_file, "carbody.model",
-                       std::string("the closedform engine models the rigid car body only, got ") +
-                           carBodyModelName(vehicle.carbody.model) +
-                           " (from the file or --carbody; use --engine simbody, or --carbody rigid)");
-    closedform::ClosedFormOptions options{vehicle.damping.model, settings.closedform_variant};
-    return std::make_unique<closedform::ClosedFormModel>(vehicle, scenario, options);
-  }
-  if (engine_name == "simbody") {
-    if (vehicle.carbody.model != CarBodyModel::Rigid) checkCarBodyFlexibility(vehicle);   // also after --carbody
-    return simbody::makeSimbodyEngine(vehicle, scenario, vehicle.damping.model);
-  }
-  throw Error("--engine: unknown engine '" + engine_name + "' (expected: closedform, simbody)");
-}
-
-}  // namespace
-
-std::unique_ptr<Engine> makeEngine(const std::string& engine_name, const VehicleParameters& vehicle,
-                                   const Scenario& scenario, const EngineSettings& settings) {
-  checkPlausibility(vehicle);   // one check for both engines (model/Plausibility.h)
-  try {
-    return buildEngine(engine_name, vehicle, scenario, settings);
-  } catch (const Error&) {
-    throw;
-  } catch (const std::exception& e) {
-    // an engine's own exception (SimTK) never reaches a user without the context
-    throw Error("the " + engine_name + " engine rejected the vehicle " + vehicle.source_file + " (" +
-                carBodyModelName(vehicle.carbody.model) + " car body): " + e.what());
-  }
 }
 
 RunControl runControlFor(const Scenario& scenario, const VehicleParameters& vehicle) {

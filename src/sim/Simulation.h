@@ -90,23 +90,6 @@ struct RunResult {
 /// steady-state result under "steady_state" when one was requested.
 nlohmann::json summarizeRun(const RunResult& result);
 
-/// The engine's default dopri5 relative tolerance, the cheapest that meets the 0.1%
-/// headline-output accuracy on the rocking, bounce and Coulomb cases (docs/performance.md):
-/// 1e-7 for the closed form (its cost hardly depends on it), 1e-5 for Simbody.
-double defaultRelativeTolerance(const std::string& engine_name);
-/// IntegratorOptions{} with the engine's default tolerances (absolute = relative / 100).
-IntegratorOptions defaultIntegratorOptions(const std::string& engine_name);
-
-/// Names makeEngine() accepts: "closedform" (the paper's equations, src/closedform/) and
-/// "simbody" (the Simbody multibody model, src/simbody/).
-const std::vector<std::string>& engineNames();
-
-/// Builds the engine named `engine_name` ("closedform" or "simbody") for a vehicle and
-/// scenario; `settings` chooses the closed-form variant. Throws railcar::Error for an unknown
-/// engine.
-std::unique_ptr<Engine> makeEngine(const std::string& engine_name, const VehicleParameters& vehicle,
-                                   const Scenario& scenario, const EngineSettings& settings = {});
-
 /// Integrates from the scenario's initial equilibrium to scenario.duration_s and
 /// samples every scenario.output_interval_s. Throws railcar::Error if the run
 /// diverges (non-finite state) or the integrator fails; never returns NaN data.
@@ -114,3 +97,8 @@ RunResult simulate(Engine& engine, const Scenario& scenario, const IntegratorOpt
                    const ProgressCallback& progress = {}, const RunControl& control = {});
 
 }  // namespace railcar
+
+// makeEngine(), engineNames(), defaultRelativeTolerance() and defaultIntegratorOptions() are
+// declared in the engine table above sim/ (issue 13); included here only so that callers from
+// before the table still compile. New code includes engines/EngineRegistry.h itself.
+#include "engines/EngineRegistry.h"

@@ -1,3 +1,4 @@
+#include "engines/EngineRegistry.h"
 #include "validation/Validation.h"
 
 #include <algorithm>

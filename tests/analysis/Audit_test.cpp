@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "engines/EngineRegistry.h"
 #include "sim/Simulation.h"
 #include "support/ShippedModels.h"
 #include "support/TempFiles.h"

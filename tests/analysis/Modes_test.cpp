@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "core/Error.h"
+#include "engines/EngineRegistry.h"
 #include "output/Channels.h"
 #include "sim/Simulation.h"
 #include "support/ShippedModels.h"

@@ -8,6 +8,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "engines/EngineRegistry.h"
 #include "model/VehicleLoader.h"
 #include "scenario/ScenarioLoader.h"
 #include "sim/Simulation.h"

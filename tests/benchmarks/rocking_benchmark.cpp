@@ -4,6 +4,7 @@
 // Not part of ctest: speed is measured here, never asserted in tests.
 #include <benchmark/benchmark.h>
 
+#include "engines/EngineRegistry.h"
 #include "model/VehicleLoader.h"
 #include "scenario/ScenarioLoader.h"
 #include "sim/Simulation.h"

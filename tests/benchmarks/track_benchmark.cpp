@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "engines/EngineRegistry.h"
 #include "model/VehicleLoader.h"
 #include "scenario/ScenarioLoader.h"
 #include "sim/Simulation.h"

@@ -1,6 +1,7 @@
 // Accuracy of the runs: the default adaptive tolerance is converged for the
 // headline outputs, RK4 converges at fourth order on the model, the two
 // integrators agree.
+#include "engines/EngineRegistry.h"
 #include "sim/Simulation.h"
 
 #include <cmath>

@@ -9,6 +9,7 @@
 
 #include "analysis/Sweep.h"
 #include "core/Error.h"
+#include "engines/EngineRegistry.h"
 #include "sim/Simulation.h"
 #include "support/ShippedModels.h"
 

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 
+#include "engines/EngineRegistry.h"
 #include "sim/Simulation.h"
 #include "simbody/CarBody.h"
 #include "support/ShippedModels.h"

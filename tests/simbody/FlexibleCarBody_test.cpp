@@ -2,6 +2,7 @@
 // body's, the free body's torsion and bending frequencies in Simbody match the analytic
 // values for the springs and inertias, the stiff limit reproduces the rigid car, and the
 // energy balance closes with the joint springs and dampers.
+#include "engines/EngineRegistry.h"
 #include "simbody/CarBody.h"
 
 #include <algorithm>

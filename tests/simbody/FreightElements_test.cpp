@@ -9,6 +9,7 @@
 
 #include "closedform/ClosedFormModel.h"
 #include "core/Error.h"
+#include "engines/EngineRegistry.h"
 #include "scenario/FreightElements.h"
 #include "scenario/ScenarioLoader.h"
 #include "sim/Simulation.h"

@@ -8,6 +8,7 @@
 
 #include "core/Error.h"
 #include "core/Units.h"
+#include "engines/EngineRegistry.h"
 #include "output/Summary.h"
 #include "sim/Simulation.h"
 #include "support/ShippedModels.h"
