@@ -22,35 +22,82 @@ find_package(Simbody REQUIRED)   # the Simbody engine (src/simbody/, docs/simbod
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 
-# ---- the model library: everything in src/ except the program's entry point
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+# ---- the library (docs/library.md): everything in src/ except the commands (src/app/); its
+# public API is include/railcar/. Installed and exported as railcar::railcar (librailcar.a).
 file(GLOB_RECURSE RAILCAR_LIB_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
-list(FILTER RAILCAR_LIB_SOURCES EXCLUDE REGEX ".*/src/app/main\\.cpp$")
-add_library(railcar_core STATIC ${RAILCAR_LIB_SOURCES})
-target_include_directories(railcar_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(railcar_core PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads
-  PkgConfig::FFTW3 ${Simbody_LIBRARIES})
+list(FILTER RAILCAR_LIB_SOURCES EXCLUDE REGEX ".*/src/app/.*")
+add_library(railcar_library STATIC ${RAILCAR_LIB_SOURCES})
+add_library(railcar::railcar ALIAS railcar_library)
+# Position independent, so that shared objects (the Python module, another project's plugin)
+# can link it; -fno-semantic-interposition keeps the calls inside the library as fast as without.
+set_target_properties(railcar_library PROPERTIES OUTPUT_NAME railcar EXPORT_NAME railcar
+  POSITION_INDEPENDENT_CODE ON)
+target_compile_options(railcar_library PRIVATE -fno-semantic-interposition)
+# In the build tree the internal headers (src/) are public and include/ is added by the targets
+# that use the public API (src/api/, src/app/, tests/api/); installed, both are public.
+target_include_directories(railcar_library PRIVATE ${PROJECT_SOURCE_DIR}/include
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/railcar/detail>)
+# Public: what the installed headers include (Eigen, nlohmann/json) and need at link time. The
+# rest is private, i.e. link-only for users of the static library: in particular Simbody's
+# headers never reach them (below).
+target_link_libraries(railcar_library PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE yaml-cpp PkgConfig::FFTW3 ${Simbody_LIBRARIES} ${CMAKE_DL_LIBS})
 find_package(Ceres REQUIRED)   # least squares of `railcar calibrate` (src/validation/Calibration.cpp)
-target_link_libraries(railcar_core PUBLIC Ceres::ceres)
+target_link_libraries(railcar_library PRIVATE Ceres::ceres)
 # Simbody 3.7's Xml.h uses std::iterator, deprecated in C++17.
-target_compile_options(railcar_core PUBLIC -Wno-deprecated-declarations)
+target_compile_options(railcar_library PUBLIC -Wno-deprecated-declarations)
 # Debian's Simbody 3.7 is built without NDEBUG; the inline code of its headers must match
 # (with NDEBUG the State's cache bookkeeping crashes): every file that includes Simbody's
-# headers (src/simbody/, tests/simbody/ only) is compiled with -UNDEBUG (docs/simbody.md).
+# headers (src/simbody/, tests/simbody/ only) is compiled with -UNDEBUG (docs/simbody.md). No
+# public or installed header includes Simbody's, so users of the library need no such flag.
 file(GLOB_RECURSE RAILCAR_SIMBODY_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/simbody/*.cpp)
 set_source_files_properties(${RAILCAR_SIMBODY_SOURCES} PROPERTIES COMPILE_OPTIONS "-UNDEBUG")
-target_compile_options(railcar_core PRIVATE -Wall -Wextra -Wpedantic)
-target_compile_definitions(railcar_core PUBLIC RAILCAR_VERSION="${PROJECT_VERSION}")
-# The source tree's location reaches only the two files that look up models/ and tools/ (as a
-# generated header, so that no compile command names the tree and compiler caches hit across
-# checkouts).
-configure_file(${PROJECT_SOURCE_DIR}/src/core/SourcePaths.h.in
-  ${PROJECT_BINARY_DIR}/generated/core/SourcePaths.h @ONLY)
-target_include_directories(railcar_core PRIVATE ${PROJECT_BINARY_DIR}/generated)
+target_compile_options(railcar_library PRIVATE -Wall -Wextra -Wpedantic)
+target_compile_definitions(railcar_library PUBLIC RAILCAR_VERSION="${PROJECT_VERSION}")
 
-# ---- the command-line program
+# The data files (models/, tools/plot.py) are found relative to the binary (src/core/DataDirectory.h):
+# PREFIX/share/railcar once installed, BUILD/share/railcar here, whose entries link to the source tree.
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/railcar)
+foreach(entry models tools)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${entry} ${PROJECT_BINARY_DIR}/share/railcar/${entry} SYMBOLIC)
+endforeach()
+
+# ---- the commands (src/app/, CLI11) and the command-line program
+file(GLOB_RECURSE RAILCAR_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/app/*.cpp)
+list(FILTER RAILCAR_APP_SOURCES EXCLUDE REGEX ".*/src/app/main\\.cpp$")
+add_library(railcar_app STATIC ${RAILCAR_APP_SOURCES})
+set_target_properties(railcar_app PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(railcar_app PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(railcar_app PUBLIC railcar_library CLI11::CLI11)
+target_compile_options(railcar_app PRIVATE -Wall -Wextra -Wpedantic)
 add_executable(railcar ${PROJECT_SOURCE_DIR}/src/app/main.cpp)
-target_link_libraries(railcar PRIVATE railcar_core)
+target_link_libraries(railcar PRIVATE railcar_app)
 target_compile_options(railcar PRIVATE -Wall -Wextra)
+
+# The name the tests and the Python module link in this build: the library and the commands.
+add_library(railcar_core INTERFACE)
+target_link_libraries(railcar_core INTERFACE railcar_library railcar_app)
+
+# ---- install (docs/library.md): library, headers, program, data files, CMake package
+install(TARGETS railcar_library EXPORT railcarTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS railcar RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/railcar DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The internal headers the public ones include, below include/railcar/detail/ (not Simbody's
+# engine, not the commands).
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/src/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/railcar/detail
+  FILES_MATCHING PATTERN "*.h" PATTERN "simbody" EXCLUDE PATTERN "app" EXCLUDE)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/models DESTINATION ${CMAKE_INSTALL_DATADIR}/railcar)
+install(FILES ${PROJECT_SOURCE_DIR}/tools/plot.py DESTINATION ${CMAKE_INSTALL_DATADIR}/railcar/tools)
+install(EXPORT railcarTargets NAMESPACE railcar:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/railcar)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/railcarConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/railcarConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/railcar)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/railcarConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/railcarConfig.cmake ${PROJECT_BINARY_DIR}/railcarConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/railcar)
 
 # ---- tests (GoogleTest) and benchmarks (Google Benchmark, not run by ctest)
 include(CTest)

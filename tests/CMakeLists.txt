@@ -5,6 +5,11 @@ include(GoogleTest)
 file(GLOB_RECURSE RAILCAR_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(railcar_tests ${RAILCAR_TEST_SOURCES})
 target_link_libraries(railcar_tests PRIVATE railcar_core GTest::gtest GTest::gtest_main)
+# tests/simbody/ include Simbody's headers and tests/validation/ Ceres', which the library keeps
+# to itself; tests/api/ the public API (include/railcar/)
+target_link_libraries(railcar_tests PRIVATE ${Simbody_LIBRARIES} Ceres::ceres)
+file(GLOB RAILCAR_API_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/api/*.cpp)
+set_source_files_properties(${RAILCAR_API_TESTS} PROPERTIES INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/include)
 target_include_directories(railcar_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
   ${CMAKE_CURRENT_BINARY_DIR}/generated)
 # Paths of the source tree and of the railcar binary, as a generated header (support/TestPaths.h)
@@ -47,3 +52,10 @@ if(RAILCAR_BENCH_SOURCES)
   add_executable(railcar_benchmarks ${RAILCAR_BENCH_SOURCES})
   target_link_libraries(railcar_benchmarks PRIVATE railcar_core benchmark::benchmark benchmark::benchmark_main)
 endif()
+
+# The installed library (docs/library.md): `cmake --install` into a temporary prefix, then the
+# tiny project tests/consumer built with find_package(railcar) and run (tests/consumer/run.cmake).
+add_test(NAME library_install_consumer
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-test -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+set_tests_properties(library_install_consumer PROPERTIES TIMEOUT 600)

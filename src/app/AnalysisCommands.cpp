@@ -24,6 +24,7 @@
 #include "core/Error.h"
 #include "core/NumberText.h"
 #include "engines/EngineRegistry.h"
+#include "railcar/Analyses.h"
 #include "model/VehicleLoader.h"
 #include "output/CsvWriter.h"
 #include "app/UniformSampling.h"
@@ -374,30 +375,15 @@ int AnalysisCommands::State::runSweep() {
 
 // ------------------------------------------------------------------ modes
 int AnalysisCommands::State::runModes() {
-  ModelOptions viscous = mo.model;
-  viscous.damping = "viscous";   // a Coulomb wedge has no linearization
-  const Loaded model = loadModel(viscous);
+  const Loaded model = loadModel(mo.model);
   const VehicleParameters& vehicle = model.vehicle;
   const Scenario& scenario = model.scenario;
-  const Scenario level = analysis::levelTrackScenario(scenario);
-  auto engine = makeEngine(mo.model.engine, vehicle, level, engineSettings(mo.model));
-  analysis::ModesOptions opt;
-  if (mo.angle_length_in)
-    opt.angle_length_in = *mo.angle_length_in;
-  else
-    opt.coordinate_scale_in = analysis::radiusOfGyrationScales(vehicle);
-  // a flexible car body's joint angles (docs/flexible.md): the car body's roll radius of gyration for
-  // a twist, its pitch radius of gyration for a bending joint (the car body's q4 = psi1, q5 = phi1)
-  if (!opt.coordinate_scale_in.empty()) {
-    const std::vector<std::string> names = engine->coordinateNames();
-    const double roll_scale = opt.coordinate_scale_in[3], pitch_scale = opt.coordinate_scale_in[4];
-    for (std::size_t i = opt.coordinate_scale_in.size(); i < names.size(); ++i)
-      opt.coordinate_scale_in.push_back(names[i].find("_bending_") != std::string::npos ? pitch_scale : roll_scale);
-  }
-  const analysis::ModesResult r = analysis::computeModes(*engine, opt);
+  const ModelModes m = modelModes(makeModel(vehicle, scenario, engineSettings(mo.model)), mo.model.engine,
+                                  mo.angle_length_in);
+  const analysis::ModesResult& r = m.modes;
   if (mo.json) {
     nlohmann::json j = analysis::modesJson(r);
-    j["engine"] = engine->name();
+    j["engine"] = m.engine;
     j["vehicle_file"] = vehicle.source_file;
     j["freight_location"] = scenario.freight.name;
     j["damping"] = "viscous";
@@ -405,7 +391,7 @@ int AnalysisCommands::State::runModes() {
     std::cout << j.dump(2) << "\n";
     return 0;
   }
-  std::cout << "railcar modes: engine " << engine->name() << ", linearized about the static equilibrium on level "
+  std::cout << "railcar modes: engine " << m.engine << ", linearized about the static equilibrium on level "
             << "track; viscous damping (C-1 at " << scenario.speed_mph << " mph), freight at "
             << scenario.freight.name << "\n\n"
             << analysis::formatModesTable(r);

@@ -24,6 +24,7 @@
 #include "app/CalibrateCommand.h"
 #include "core/Error.h"
 #include "engines/EngineRegistry.h"
+#include "railcar/Analyses.h"
 #include "output/CsvWriter.h"
 #include "output/FiniteJson.h"
 #include "output/Summary.h"
@@ -114,19 +115,10 @@ struct StaticOptions {
 
 int staticCommand(const StaticOptions& o) {
   Loaded l = loadModel(o.model);
-  auto engine = makeEngine(o.model.engine, l.vehicle, l.scenario, engineSettings(o.model));
-  // the paper's static state: level track (App. A origin convention: free-length positions)
-  const Eigen::VectorXd q = engine->staticEquilibrium(RailInputs{});
-  std::vector<double> ch;
-  engine->channels(0.0, engine->stateAtRest(q), ch);
-  const auto names = engine->channelNames();
-  auto value = [&](const std::string& n) {
-    for (std::size_t i = 0; i < names.size(); ++i)
-      if (names[i] == n) return ch[i];
-    throw Error("static: missing channel " + n);
-  };
+  const StaticState st = staticState(makeModel(l.vehicle, l.scenario, engineSettings(o.model)), o.model.engine);
+  auto value = [&](const std::string& n) { return st.channel(n); };
   nlohmann::json j;
-  j["engine"] = engine->name();
+  j["engine"] = st.engine;
   j["vehicle_file"] = l.vehicle.source_file;
   j["freight_location"] = l.scenario.freight.name;
   // vertical displacement of each body from its free-length position, in (negative = down)
@@ -151,7 +143,7 @@ int staticCommand(const StaticOptions& o) {
     std::cout << j.dump(2) << "\n";
     return 0;
   }
-  std::cout << "static equilibrium on level track (" << engine->name()
+  std::cout << "static equilibrium on level track (" << st.engine
             << "), displacements from the free-length positions (App. A):\n";
   for (auto it = j.begin(); it != j.end(); ++it) {
     std::ostringstream v;

@@ -12,6 +12,7 @@
 #include "core/Error.h"
 #include "core/NumberText.h"
 #include "engines/EngineRegistry.h"
+#include "railcar/Run.h"
 #include "model/VehicleLoader.h"
 #include "scenario/ScenarioBounds.h"
 #include "scenario/ScenarioLoader.h"
@@ -168,14 +169,12 @@ SteadyStateOptions steadyStateOptions(const SteadyStateChoice& c) {
 }
 
 IntegratorOptions integratorOptions(const IntegratorChoice& c, const std::string& engine) {
-  IntegratorOptions o = defaultIntegratorOptions(engine);
-  o.kind = c.method == "rk4" ? IntegratorKind::RK4 : IntegratorKind::DormandPrince45;
+  RunOptions o;
+  o.engine = engine;
+  o.integrator = c.method == "rk4" ? IntegratorKind::RK4 : IntegratorKind::DormandPrince45;
   o.rk4_step_s = c.step_s;
-  if (c.rtol) {
-    o.relative_tolerance = *c.rtol;
-    o.absolute_tolerance = *c.rtol * 1e-2;
-  }
-  return o;
+  o.relative_tolerance = c.rtol;
+  return integratorOptionsFor(o);
 }
 
 ProgressBar::ProgressBar(bool quiet) : enabled_(!quiet && isatty(STDERR_FILENO)) {}

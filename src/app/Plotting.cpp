@@ -1,5 +1,5 @@
 #include "app/Plotting.h"
-#include "core/SourcePaths.h"
+#include "core/DataDirectory.h"
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -68,7 +68,7 @@ std::string plotInterpreter() {
   return "/usr/bin/python3";
 }
 
-std::string plotScript() { return std::string(RAILCAR_SOURCE_DIR) + "/tools/plot.py"; }
+std::string plotScript() { return dataDirectory() + "/tools/plot.py"; }
 
 PlotStatus plotDirectory(const std::string& kind, const std::string& dir, std::ostream& diagnostics) {
   // the run's own output comes first

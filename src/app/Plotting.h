@@ -17,7 +17,7 @@ enum class PlotStatus {
 /// /usr/bin/python3 (Debian's, which has python3-matplotlib; a python3 on PATH may not).
 std::string plotInterpreter();
 
-/// The plotting tool: RAILCAR_SOURCE_DIR/tools/plot.py.
+/// The plotting tool: dataDirectory()/tools/plot.py (core/DataDirectory.h).
 std::string plotScript();
 
 /// Runs `INTERPRETER tools/plot.py run DIR` (its stdout and stderr are the process's),

@@ -4,7 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "core/SourcePaths.h"
+#include "core/DataDirectory.h"
 #include "core/YamlReader.h"
 #include "scenario/FreightElements.h"
 #include "track/TrackSpecLoader.h"
@@ -91,7 +91,15 @@ void checkScenario(const Scenario& s) {
 std::string modelsDirectory() {
   const char* dir = std::getenv("RAILCAR_MODELS_DIR");
   if (dir != nullptr && *dir != '\0') return dir;
-  return RAILCAR_SOURCE_DIR "/models";
+  const std::string data = dataDirectory();
+  if (data.empty())
+    throw Error("the models folder was not found (no share/railcar/models next to the program or its "
+                "installation prefix): set RAILCAR_MODELS_DIR to it (docs/library.md)");
+  // the real folder (a build tree's models/ is a link to the source tree's), so that files and
+  // messages name the same paths from any binary
+  std::error_code ec;
+  const fs::path models = fs::canonical(fs::path(data) / "models", ec);
+  return ec ? data + "/models" : models.string();
 }
 
 std::string tracksDirectory() { return modelsDirectory() + "/tracks"; }

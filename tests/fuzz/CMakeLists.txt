@@ -13,9 +13,8 @@ endif()
 find_package(yaml-cpp REQUIRED)
 get_filename_component(RAILCAR_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
 set(SANITIZE -fsanitize=fuzzer,address,undefined,float-cast-overflow -fno-sanitize-recover=all)
-set(PROJECT_SOURCE_DIR ${RAILCAR_ROOT})   # for SourcePaths.h.in
-configure_file(${RAILCAR_ROOT}/src/core/SourcePaths.h.in ${CMAKE_BINARY_DIR}/generated/core/SourcePaths.h @ONLY)
 set(PARSER_SOURCES
+  ${RAILCAR_ROOT}/src/core/DataDirectory.cpp
   ${RAILCAR_ROOT}/src/core/YamlReader.cpp
   ${RAILCAR_ROOT}/src/model/VehicleLoader.cpp
   ${RAILCAR_ROOT}/src/scenario/ScenarioLoader.cpp
@@ -26,8 +25,8 @@ set(PARSER_SOURCES
   ${RAILCAR_ROOT}/src/output/CsvWriter.cpp
   ${RAILCAR_ROOT}/src/output/TimeSeries.cpp)
 add_library(railcar_parsers STATIC ${PARSER_SOURCES})
-target_include_directories(railcar_parsers PUBLIC ${RAILCAR_ROOT}/src ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(railcar_parsers PUBLIC yaml-cpp)
+target_include_directories(railcar_parsers PUBLIC ${RAILCAR_ROOT}/src)
+target_link_libraries(railcar_parsers PUBLIC yaml-cpp ${CMAKE_DL_LIBS})
 target_compile_options(railcar_parsers PUBLIC -fsanitize=fuzzer-no-link,address,undefined,float-cast-overflow
   -fno-sanitize-recover=all -Wno-deprecated-declarations)
 foreach(target vehicle scenario csv track geometry testspec)

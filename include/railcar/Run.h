@@ -1,0 +1,32 @@
+#pragma once
+// railcar's public C++ API (docs/library.md), part 3: a run of a model, as `railcar run` does it.
+#include <optional>
+#include <string>
+
+#include "railcar/Engines.h"
+#include "sim/Simulation.h"   // RunResult, IntegratorOptions, SteadyStateOptions, summarizeRun()
+
+namespace railcar {
+
+/// The options of one run (the CLI's run options of the same names).
+struct RunOptions {
+  std::string engine = "simbody";                    // --engine: a name of engineNames()
+  IntegratorKind integrator = IntegratorKind::DormandPrince45;   // --integrator
+  double rk4_step_s = 1.0e-4;                        // --step-s
+  /// --rtol; empty: the engine's default (engineInfo(engine).default_relative_tolerance). The
+  /// absolute tolerance is relative / 100 in the state's units (in, rad).
+  std::optional<double> relative_tolerance;
+  SteadyStateOptions steady_state;                   // --settle-*: run until periodic
+};
+
+/// The integrator options of `options` for its engine.
+IntegratorOptions integratorOptionsFor(const RunOptions& options);
+
+/// Runs the model from its static equilibrium for the scenario's duration (or until steady)
+/// on a new engine `options.engine` and returns the channels at the output interval, the dense
+/// samples and the run's statistics; summarizeRun(result) gives summary.json's content. Safe to
+/// call from many threads at once on one Model. Throws railcar::Error for an unknown engine,
+/// a diverging run or a failing integrator.
+RunResult runModel(const Model& model, const RunOptions& options = {}, const ProgressCallback& progress = {});
+
+}  // namespace railcar

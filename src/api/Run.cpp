@@ -1,0 +1,33 @@
+// The public API's runs (include/railcar/Engines.h, Run.h).
+#include "railcar/Run.h"
+
+#include "railcar/railcar.h"
+
+namespace railcar {
+
+const char* libraryVersion() { return RAILCAR_VERSION; }
+
+std::unique_ptr<Engine> makeEngineFor(const Model& model, const std::string& engine_name) {
+  RAILCAR_CHECK(model.vehicle && model.scenario, "model", "not loaded (use loadModelFiles() or makeModel())");
+  return makeEngine(engine_name, *model.vehicle, *model.scenario, model.settings);
+}
+
+IntegratorOptions integratorOptionsFor(const RunOptions& options) {
+  IntegratorOptions o = defaultIntegratorOptions(options.engine);
+  o.kind = options.integrator;
+  o.rk4_step_s = options.rk4_step_s;
+  if (options.relative_tolerance) {
+    o.relative_tolerance = *options.relative_tolerance;
+    o.absolute_tolerance = *options.relative_tolerance * 1e-2;
+  }
+  return o;
+}
+
+RunResult runModel(const Model& model, const RunOptions& options, const ProgressCallback& progress) {
+  auto engine = makeEngineFor(model, options.engine);   // the run's own state
+  RunControl control = runControlFor(*model.scenario, *model.vehicle);
+  control.steady_state = options.steady_state;
+  return simulate(*engine, *model.scenario, integratorOptionsFor(options), progress, control);
+}
+
+}  // namespace railcar
