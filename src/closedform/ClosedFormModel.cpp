@@ -121,11 +121,8 @@ Eigen::VectorXd ClosedFormModel::accelerationsAt(const Eigen::VectorXd& q, const
   return ev.qdd;
 }
 
-void ClosedFormModel::setForceGroupEnabled(const std::string& group, bool enabled) {
-  if (group == "gravity") {
-    gravity_on_ = enabled;
-    return;
-  }
+void ClosedFormModel::setForceGroupEnabled(const std::string& name, bool enabled) {
+  const ForceGroup group = parseForceGroup(name);   // throws for an unknown name
   // element name prefixes of each group (sim/ForceGroups.h); springs and dampers of one
   // element can belong to different groups (the wedges damp the suspension's deflections)
   struct Part {
@@ -133,34 +130,37 @@ void ClosedFormModel::setForceGroupEnabled(const std::string& group, bool enable
     bool spring;
     bool damper;
   };
-  struct Group {
-    const char* name;
-    std::array<Part, 2> parts;   // unused slots have an empty prefix
-  };
-  static const Group kGroups[] = {
-      {"center_plates", {{{"cp_", true, true}, {"", false, false}}}},
-      {"side_bearings", {{{"sb_", true, true}, {"", false, false}}}},
-      {"spring_groups", {{{"susp_", true, false}, {"bottom_", true, true}}}},
-      {"wedges", {{{"susp_", false, true}, {"lat_", false, true}}}},
-      {"lateral_springs", {{{"lat_", true, false}, {"", false, false}}}},
-      {"gibs", {{{"gib_", true, true}, {"", false, false}}}},
-      {"track_vertical", {{{"track_", true, true}, {"", false, false}}}},
-      {"track_lateral", {{{"tracklat_", true, true}, {"", false, false}}}},
-      {"yaw_pitch_springs", {{{"yaw_", true, true}, {"pitch_", true, true}}}},
-      {"freight_cushion", {{{"freight_", true, true}, {"", false, false}}}},
-      {"coupler", {{{"coupler", true, true}, {"", false, false}}}},
-  };
-  const Group* found = nullptr;
-  for (const Group& g : kGroups)
-    if (group == g.name) found = &g;
-  if (!found) throw Error("closedform: unknown force group '" + group + "'");
-  const auto& parts = found->parts;
+  using Parts = std::array<Part, 2>;   // unused slots have an empty prefix
+  Parts parts{};
+#pragma GCC diagnostic push
+#pragma GCC diagnostic error "-Wswitch"   // every group has its elements here
+  switch (group) {
+    case ForceGroup::Gravity:
+      gravity_on_ = enabled;
+      return;
+    case ForceGroup::CenterPlates: parts = {{{"cp_", true, true}, {"", false, false}}}; break;
+    case ForceGroup::SideBearings: parts = {{{"sb_", true, true}, {"", false, false}}}; break;
+    case ForceGroup::SpringGroups: parts = {{{"susp_", true, false}, {"bottom_", true, true}}}; break;
+    case ForceGroup::Wedges: parts = {{{"susp_", false, true}, {"lat_", false, true}}}; break;
+    case ForceGroup::LateralSprings: parts = {{{"lat_", true, false}, {"", false, false}}}; break;
+    case ForceGroup::Gibs: parts = {{{"gib_", true, true}, {"", false, false}}}; break;
+    case ForceGroup::TrackVertical: parts = {{{"track_", true, true}, {"", false, false}}}; break;
+    case ForceGroup::TrackLateral: parts = {{{"tracklat_", true, true}, {"", false, false}}}; break;
+    case ForceGroup::YawPitchSprings: parts = {{{"yaw_", true, true}, {"pitch_", true, true}}}; break;
+    case ForceGroup::FreightCushion: parts = {{{"freight_", true, true}, {"", false, false}}}; break;
+    case ForceGroup::Coupler: parts = {{{"coupler", true, true}, {"", false, false}}}; break;
+  }
+#pragma GCC diagnostic pop
+  int matched = 0;
   for (int k = 0; k < kNE; ++k)
     for (const Part& p : parts)
       if (p.prefix[0] != '\0' && elements_[k].name.rfind(p.prefix, 0) == 0) {
         if (p.spring) spring_on_[k] = enabled;
         if (p.damper) damper_on_[k] = enabled;
+        ++matched;
       }
+  if (matched == 0)
+    throw Error(std::string("closedform: force group '") + forceGroupName(group) + "' matches no element");
 }
 
 void ClosedFormModel::buildElements(const VehicleParameters& v, DampingModel damping,

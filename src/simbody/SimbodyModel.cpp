@@ -9,6 +9,7 @@
 #include "output/ChannelAssembly.h"
 #include "output/Channels.h"
 #include "scenario/FreightElements.h"
+#include "sim/ForceGroups.h"
 #include "simbody/Frames.h"
 #include "solver/StaticEquilibrium.h"
 #include "simbody/forces/BolsterTruckAngularSpring.h"
@@ -590,32 +591,42 @@ Eigen::VectorXd SimbodyModel::accelerationsAt(const Eigen::VectorXd& q, const Ei
   return accelerations(0.0, q, qd);
 }
 
-void SimbodyModel::setForceGroupEnabled(const std::string& group, bool enabled) {
+void SimbodyModel::setForceGroupEnabled(const std::string& name, bool enabled) {
+  const ForceGroup group = parseForceGroup(name);   // throws for an unknown name
   auto set = [&](const Force& f) {
     if (enabled) f.enable(state_);
     else f.disable(state_);
   };
-  if (group == "gravity") {
-    set(gravity_);
-    return;
-  }
   // element name prefixes of each group (sim/ForceGroups.h)
   std::vector<std::string> prefixes;
-  if (group == "center_plates") prefixes = {"cp_"};
-  else if (group == "side_bearings") prefixes = {"sb_"};
-  else if (group == "spring_groups") prefixes = {"springs_"};
-  else if (group == "wedges") prefixes = {"wedge_"};
-  else if (group == "lateral_springs") prefixes = {"lat_"};
-  else if (group == "gibs") prefixes = {"gib_"};
-  else if (group == "track_vertical") prefixes = {"track_"};
-  else if (group == "track_lateral") prefixes = {"tracklat_"};
-  else if (group == "yaw_pitch_springs") prefixes = {"yaw_", "pitch_"};
-  else if (group == "freight_cushion") prefixes = {"freight"};
-  else if (group == "coupler") prefixes = {"coupler"};
-  else throw Error("simbody: unknown force group '" + group + "'");
+#pragma GCC diagnostic push
+#pragma GCC diagnostic error "-Wswitch"   // every group has its elements here
+  switch (group) {
+    case ForceGroup::Gravity:
+      set(gravity_);
+      return;
+    case ForceGroup::CenterPlates: prefixes = {"cp_"}; break;
+    case ForceGroup::SideBearings: prefixes = {"sb_"}; break;
+    case ForceGroup::SpringGroups: prefixes = {"springs_"}; break;
+    case ForceGroup::Wedges: prefixes = {"wedge_"}; break;
+    case ForceGroup::LateralSprings: prefixes = {"lat_"}; break;
+    case ForceGroup::Gibs: prefixes = {"gib_"}; break;
+    case ForceGroup::TrackVertical: prefixes = {"track_"}; break;
+    case ForceGroup::TrackLateral: prefixes = {"tracklat_"}; break;
+    case ForceGroup::YawPitchSprings: prefixes = {"yaw_", "pitch_"}; break;
+    case ForceGroup::FreightCushion: prefixes = {"freight"}; break;
+    case ForceGroup::Coupler: prefixes = {"coupler"}; break;
+  }
+#pragma GCC diagnostic pop
+  int matched = 0;
   for (std::size_t i = 0; i < elements_.size(); ++i)
     for (const auto& p : prefixes)
-      if (elements_[i]->name().rfind(p, 0) == 0) set(element_forces_[i]);
+      if (elements_[i]->name().rfind(p, 0) == 0) {
+        set(element_forces_[i]);
+        ++matched;
+      }
+  if (matched == 0)
+    throw Error(std::string("simbody: force group '") + forceGroupName(group) + "' matches no element");
   system_.realize(state_, Stage::Instance);   // enabling forces invalidates Instance
 }
 
