@@ -10,8 +10,9 @@
 
 namespace railcar {
 
-/// The models folder: $RAILCAR_MODELS_DIR if set and not empty, else the
-/// source tree's models/ (RAILCAR_SOURCE_DIR "/models", src/core/SourcePaths.h).
+/// The models folder: $RAILCAR_MODELS_DIR if set and not empty, else dataDirectory()/models
+/// (core/DataDirectory.h: PREFIX/share/railcar/models of an installation, the source tree's
+/// models/ from a build tree; docs/library.md). Throws railcar::Error if neither exists.
 std::string modelsDirectory();
 
 /// modelsDirectory()/tracks: the shipped track specs (bare names of --track and `track:`).
