@@ -14,12 +14,12 @@ if(NOT pybind11_FOUND OR NOT Python3_FOUND)
   return()
 endif()
 
-# The module is a shared object: the static library it links must be position independent.
-set_property(TARGET railcar_core PROPERTY POSITION_INDEPENDENT_CODE ON)
-
+# The module is a shared object: the static libraries it links (railcar_library, railcar_app)
+# are built position independent (top-level CMakeLists.txt).
 file(GLOB RAILCAR_PY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 pybind11_add_module(_railcar NO_EXTRAS ${RAILCAR_PY_SOURCES})
 target_link_libraries(_railcar PRIVATE railcar_core)
+target_include_directories(_railcar PRIVATE ${PROJECT_SOURCE_DIR}/include)   # the public API (railcar/*.h)
 target_compile_options(_railcar PRIVATE -Wall -Wextra)
 set(RAILCAR_PY_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/railcar)
 set_target_properties(_railcar PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${RAILCAR_PY_PACKAGE_DIR})

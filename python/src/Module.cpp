@@ -230,21 +230,16 @@ std::string staticEquilibrium(const Vehicle& v, const ScenarioHandle& s, const R
   const auto settings = engineSettings(o);
   const app::Loaded l = loaded(v, s);
   py::gil_scoped_release release;
-  auto engine = makeEngine(o.engine, l.vehicle, l.scenario, settings);
-  return app::staticEquilibriumReport(*engine, l).dump();
+  return app::staticEquilibriumReport(staticState(makeModel(l.vehicle, l.scenario, settings), o.engine), l).dump();
 }
 
 std::string modes(const Vehicle& v, const ScenarioHandle& s, const RunOptions& o, std::optional<double> angle_length_in) {
   checkEngine(o.engine, "engine");
   checkRange("angle_length_in", angle_length_in, app::option_bounds::kAngleLength);
   const auto settings = engineSettings(o);
-  app::Loaded l = loaded(v, s);
-  l.vehicle.damping.model = DampingModel::Viscous;   // a Coulomb wedge has no linearization (as `railcar modes`)
-  py::gil_scoped_release release;
-  const Scenario level = analysis::levelTrackScenario(l.scenario);
-  auto engine = makeEngine(o.engine, l.vehicle, level, settings);
-  const analysis::ModesResult r = app::linearModes(*engine, l.vehicle, angle_length_in);
-  return app::modesReport(r, *engine, l).dump();
+  const app::Loaded l = loaded(v, s);
+  py::gil_scoped_release release;   // modelModes() makes the damping viscous, as `railcar modes`
+  return app::modesReport(modelModes(makeModel(l.vehicle, l.scenario, settings), o.engine, angle_length_in), l).dump();
 }
 
 /// Both runs (one per thread, as `railcar compare`), then compare.json's document.

@@ -24,6 +24,8 @@
 #include "analysis/Sweep.h"
 #include "core/Error.h"
 #include "core/NumberText.h"
+#include "engines/EngineRegistry.h"
+#include "railcar/Analyses.h"
 #include "model/VehicleLoader.h"
 #include "output/CsvWriter.h"
 #include "app/UniformSampling.h"
@@ -134,8 +136,8 @@ AnalysisCommands::AnalysisCommands(CLI::App& app) : s_(std::make_unique<State>()
   s.sweep->add_option("--jobs", s.sw.jobs, "parallel runs (default: the number of cores)")
       ->check(checkedNumber(option_bounds::kJobs));
   s.sweep->add_option("--rtol", s.sw.rtol,
-                      "dopri5 relative tolerance (absolute = rtol/100); default: 1e-5 for simbody, 1e-7 for "
-                      "closedform (docs/performance.md)")
+                      "dopri5 relative tolerance (absolute = rtol/100); default: " + defaultToleranceList() +
+                          " (docs/performance.md)")
       ->check(checkedNumber(option_bounds::kRtol));
   s.sweep->add_option("--direction", s.sw.direction,
                       "up | down | both: run the speeds in order, each continuing from the previous speed's final "
@@ -369,20 +371,18 @@ int AnalysisCommands::State::runSweep() {
 
 // ------------------------------------------------------------------ modes
 int AnalysisCommands::State::runModes() {
-  ModelOptions viscous = mo.model;
-  viscous.damping = "viscous";   // a Coulomb wedge has no linearization
-  const Loaded model = loadModel(viscous);
+  const Loaded model = loadModel(mo.model);
   const VehicleParameters& vehicle = model.vehicle;
   const Scenario& scenario = model.scenario;
-  const Scenario level = analysis::levelTrackScenario(scenario);
-  auto engine = makeEngine(mo.model.engine, vehicle, level, engineSettings(mo.model));
-  const analysis::ModesResult r = linearModes(*engine, vehicle, mo.angle_length_in);
+  const ModelModes m = modelModes(makeModel(vehicle, scenario, engineSettings(mo.model)), mo.model.engine,
+                                  mo.angle_length_in);
+  const analysis::ModesResult& r = m.modes;
   if (mo.json) {
-    const nlohmann::json j = modesReport(r, *engine, model);
+    const nlohmann::json j = modesReport(m, model);
     std::cout << j.dump(2) << "\n";
     return 0;
   }
-  std::cout << "railcar modes: engine " << engine->name() << ", linearized about the static equilibrium on level "
+  std::cout << "railcar modes: engine " << m.engine << ", linearized about the static equilibrium on level "
             << "track; viscous damping (C-1 at " << scenario.speed_mph << " mph), freight at "
             << scenario.freight.name << "\n\n"
             << analysis::formatModesTable(r);

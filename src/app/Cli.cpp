@@ -24,6 +24,8 @@
 #include "app/ValidateCommand.h"
 #include "app/CalibrateCommand.h"
 #include "core/Error.h"
+#include "engines/EngineRegistry.h"
+#include "railcar/Analyses.h"
 #include "output/CsvWriter.h"
 #include "output/FiniteJson.h"
 #include "output/Summary.h"
@@ -97,13 +99,13 @@ struct StaticOptions {
 
 int staticCommand(const StaticOptions& o) {
   Loaded l = loadModel(o.model);
-  auto engine = makeEngine(o.model.engine, l.vehicle, l.scenario, engineSettings(o.model));
-  const nlohmann::json j = staticEquilibriumReport(*engine, l);
+  const StaticState st = staticState(makeModel(l.vehicle, l.scenario, engineSettings(o.model)), o.model.engine);
+  const nlohmann::json j = staticEquilibriumReport(st, l);
   if (o.json) {
     std::cout << j.dump(2) << "\n";
     return 0;
   }
-  std::cout << "static equilibrium on level track (" << engine->name()
+  std::cout << "static equilibrium on level track (" << st.engine
             << "), displacements from the free-length positions (App. A):\n";
   for (auto it = j.begin(); it != j.end(); ++it) {
     std::ostringstream v;

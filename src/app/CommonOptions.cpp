@@ -11,6 +11,8 @@
 #include "app/OptionBounds.h"
 #include "core/Error.h"
 #include "core/NumberText.h"
+#include "engines/EngineRegistry.h"
+#include "railcar/Run.h"
 #include "model/VehicleLoader.h"
 #include "scenario/ScenarioBounds.h"
 #include "scenario/ScenarioLoader.h"
@@ -26,6 +28,12 @@ CLI::Validator checkedNumber(const NumberRange& range) {
         return "expected " + range.expected() + ", got " + text;
       },
       "NUMBER");
+}
+
+std::string engineChoices() {
+  std::string out;
+  for (const EngineInfo& e : engineRegistry()) out += (out.empty() ? "" : " | ") + e.name + " (" + e.description + ")";
+  return out;
 }
 
 void addModelOptions(CLI::App* cmd, ModelOptions& o, ModelOptionSet which) {
@@ -44,15 +52,12 @@ void addModelOptions(CLI::App* cmd, ModelOptions& o, ModelOptionSet which) {
         ->check(checkedNumber(scenario_bounds::kDuration));
   cmd->add_option("--freight-location", o.freight_location,
                   "freight element on the car body: cg | roof | front_floor (default: the scenario's)");
-  cmd->add_option("--engine", o.engine,
-                  "dynamics engine: simbody (the multibody model, docs/simbody.md) | closedform (the paper's equations, docs/model.md)")
+  cmd->add_option("--engine", o.engine, "dynamics engine: " + engineChoices())
       ->check(CLI::IsMember(engineNames()))
       ->capture_default_str();
-  cmd->add_option("--closedform-variant", o.closedform_variant,
-                  "equations of the closedform engine: paper (App. A exactly) | corrected (plus the "
-                  "second-order kinematic terms that make it agree with simbody to first order, "
-                  "docs/crosscheck.md)")
-      ->check(CLI::IsMember({"paper", "corrected"}))
+  const EngineOptionInfo& variant = engineOption("closedform_variant");
+  cmd->add_option("--closedform-variant", o.closedform_variant, variant.description)
+      ->check(CLI::IsMember(variant.values))
       ->capture_default_str();
   cmd->add_option("--carbody", o.carbody,
                   "car-body model: rigid (the paper's) | torsional-two-mass | beam (simbody only, "
@@ -112,7 +117,7 @@ std::vector<std::string> parseEngineList(const std::string& text) {
     const std::size_t comma = std::min(text.find(',', start), text.size());
     const std::string e = text.substr(start, comma - start);
     if (std::find(known.begin(), known.end(), e) == known.end() || std::find(out.begin(), out.end(), e) != out.end())
-      throw Error("--engines: expected distinct engines from closedform, simbody, separated by commas; got '" +
+      throw Error("--engines: expected distinct engines from " + engineNameList() + ", separated by commas; got '" +
                   text + "'");
     out.push_back(e);
     start = comma + 1;
@@ -129,8 +134,8 @@ void addIntegratorOptions(CLI::App* cmd, IntegratorChoice& c) {
       ->check(checkedNumber(option_bounds::kStep))
       ->capture_default_str();
   cmd->add_option("--rtol", c.rtol,
-                  "dopri5 relative tolerance (absolute = rtol/100 in in, rad); default: 1e-5 for simbody, "
-                  "1e-7 for closedform (docs/performance.md)")
+                  "dopri5 relative tolerance (absolute = rtol/100 in in, rad); default: " + defaultToleranceList() +
+                      " (docs/performance.md)")
       ->check(checkedNumber(option_bounds::kRtol));
   cmd->add_flag("--event-location", c.event_location,
                 "dopri5: end a step at every clearance switch (located on the dense output) and at the "
@@ -167,15 +172,13 @@ SteadyStateOptions steadyStateOptions(const SteadyStateChoice& c) {
 }
 
 IntegratorOptions integratorOptions(const IntegratorChoice& c, const std::string& engine) {
-  IntegratorOptions o = defaultIntegratorOptions(engine);
-  o.kind = c.method == "rk4" ? IntegratorKind::RK4 : IntegratorKind::DormandPrince45;
+  RunOptions o;
+  o.engine = engine;
+  o.integrator = c.method == "rk4" ? IntegratorKind::RK4 : IntegratorKind::DormandPrince45;
   o.rk4_step_s = c.step_s;
-  if (c.rtol) {
-    o.relative_tolerance = *c.rtol;
-    o.absolute_tolerance = *c.rtol * 1e-2;
-  }
+  o.relative_tolerance = c.rtol;
   o.locate_events = c.event_location;
-  return o;
+  return integratorOptionsFor(o);
 }
 
 ProgressBar::ProgressBar(bool quiet) : enabled_(!quiet && isatty(STDERR_FILENO)) {}

@@ -41,19 +41,10 @@ std::string writeRunFolder(const std::string& dir, const TimeSeries& series, con
   return folder.destination();
 }
 
-nlohmann::json staticEquilibriumReport(Engine& engine, const Loaded& l) {
-  // the paper's static state: level track (App. A origin convention: free-length positions)
-  const Eigen::VectorXd q = engine.staticEquilibrium(RailInputs{});
-  std::vector<double> ch;
-  engine.channels(0.0, engine.stateAtRest(q), ch);
-  const auto names = engine.channelNames();
-  auto value = [&](const std::string& n) {
-    for (std::size_t i = 0; i < names.size(); ++i)
-      if (names[i] == n) return ch[i];
-    throw Error("static: missing channel " + n);
-  };
+nlohmann::json staticEquilibriumReport(const StaticState& st, const Loaded& l) {
+  auto value = [&](const std::string& n) { return st.channel(n); };
   nlohmann::json j;
-  j["engine"] = engine.name();
+  j["engine"] = st.engine;
   j["vehicle_file"] = l.vehicle.source_file;
   j["freight_location"] = l.scenario.freight.name;
   // vertical displacement of each body from its free-length position, in (negative = down)
@@ -77,27 +68,9 @@ nlohmann::json staticEquilibriumReport(Engine& engine, const Loaded& l) {
   return j;
 }
 
-analysis::ModesResult linearModes(Engine& engine, const VehicleParameters& vehicle,
-                                  std::optional<double> angle_length_in) {
-  analysis::ModesOptions opt;
-  if (angle_length_in)
-    opt.angle_length_in = *angle_length_in;
-  else
-    opt.coordinate_scale_in = analysis::radiusOfGyrationScales(vehicle);
-  // a flexible car body's joint angles (docs/flexible.md): the car body's roll radius of gyration for
-  // a twist, its pitch radius of gyration for a bending joint (the car body's q4 = psi1, q5 = phi1)
-  if (!opt.coordinate_scale_in.empty()) {
-    const std::vector<std::string> names = engine.coordinateNames();
-    const double roll_scale = opt.coordinate_scale_in[3], pitch_scale = opt.coordinate_scale_in[4];
-    for (std::size_t i = opt.coordinate_scale_in.size(); i < names.size(); ++i)
-      opt.coordinate_scale_in.push_back(names[i].find("_bending_") != std::string::npos ? pitch_scale : roll_scale);
-  }
-  return analysis::computeModes(engine, opt);
-}
-
-nlohmann::json modesReport(const analysis::ModesResult& r, const Engine& engine, const Loaded& model) {
-  nlohmann::json j = analysis::modesJson(r);
-  j["engine"] = engine.name();
+nlohmann::json modesReport(const ModelModes& m, const Loaded& model) {
+  nlohmann::json j = analysis::modesJson(m.modes);
+  j["engine"] = m.engine;
   j["vehicle_file"] = model.vehicle.source_file;
   j["freight_location"] = model.scenario.freight.name;
   j["damping"] = "viscous";

@@ -11,6 +11,7 @@
 #include "analysis/Modes.h"
 #include "analysis/Sweep.h"
 #include "app/CommonOptions.h"
+#include "railcar/Analyses.h"
 #include "sim/Simulation.h"
 
 namespace railcar::app {
@@ -26,17 +27,13 @@ nlohmann::json runSummaryDocument(const Loaded& model, const Engine& engine, con
 std::string writeRunFolder(const std::string& dir, const TimeSeries& series, const nlohmann::json& summary_document,
                            const std::string& option = "--out");
 
-/// `railcar static --json`: the static equilibrium on level track (App. A: displacements from
-/// the free-length positions), clearances and loads; throws railcar::Error if it does not converge.
-nlohmann::json staticEquilibriumReport(Engine& engine, const Loaded& model);
+/// `railcar static --json`: the static equilibrium on level track (staticState(), App. A:
+/// displacements from the free-length positions), clearances and loads.
+nlohmann::json staticEquilibriumReport(const StaticState& state, const Loaded& model);
 
-/// The linear modes of `railcar modes` of an engine built on levelTrackScenario() of a viscous
-/// model: shapes scaled by one `angle_length_in`, or by default by each body's radius of gyration
-/// (a flexible car body's joint angles by the car body's roll or pitch one, docs/flexible.md).
-analysis::ModesResult linearModes(Engine& engine, const VehicleParameters& vehicle,
-                                  std::optional<double> angle_length_in);
-/// `railcar modes --json`: modesJson(r) with the engine, vehicle file, freight and damping.
-nlohmann::json modesReport(const analysis::ModesResult& r, const Engine& engine, const Loaded& model);
+/// `railcar modes --json`: modesJson() of modelModes() with the engine, vehicle file, freight and
+/// damping.
+nlohmann::json modesReport(const ModelModes& modes, const Loaded& model);
 
 /// sweep.json: sweepJson(r) with the vehicle and scenario files, freight location, damping, rtol.
 nlohmann::json sweepReport(const analysis::SweepResult& r, const Loaded& model, double rtol);
