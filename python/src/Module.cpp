@@ -370,17 +370,17 @@ PYBIND11_MODULE(_railcar, m) {
         return seeds;
       });
 
-  py::class_<RunOptions>(m, "RunOptions")
+  py::class_<python::RunOptions>(m, "RunOptions")
       .def(py::init<>())
-      .def_readwrite("engine", &RunOptions::engine)
-      .def_readwrite("closedform_variant", &RunOptions::closedform_variant)
-      .def_readwrite("integrator", &RunOptions::integrator)
-      .def_readwrite("step_s", &RunOptions::step_s)
-      .def_readwrite("rtol", &RunOptions::rtol)
-      .def_readwrite("settle_tolerance", &RunOptions::settle_tolerance)
-      .def_readwrite("settle_cycles", &RunOptions::settle_cycles)
-      .def_readwrite("max_duration_s", &RunOptions::max_duration_s)
-      .def_readwrite("settle_channel", &RunOptions::settle_channel);
+      .def_readwrite("engine", &python::RunOptions::engine)
+      .def_readwrite("closedform_variant", &python::RunOptions::closedform_variant)
+      .def_readwrite("integrator", &python::RunOptions::integrator)
+      .def_readwrite("step_s", &python::RunOptions::step_s)
+      .def_readwrite("rtol", &python::RunOptions::rtol)
+      .def_readwrite("settle_tolerance", &python::RunOptions::settle_tolerance)
+      .def_readwrite("settle_cycles", &python::RunOptions::settle_cycles)
+      .def_readwrite("max_duration_s", &python::RunOptions::max_duration_s)
+      .def_readwrite("settle_channel", &python::RunOptions::settle_channel);
 
   m.def("engine_names", [] { return engineNames(); });
   m.def("models_directory", [] { return modelsDirectory(); });
