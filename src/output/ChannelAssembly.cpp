@@ -57,6 +57,8 @@ void assembleChannels(const ChannelInputs& in, std::vector<double>& out) {
   out.push_back(in.potential_energy_in_lb);
   out.push_back(in.dissipated_energy_in_lb);
   out.push_back(in.input_work_in_lb);
+  // lateral track springs: the force on the truck along +x is -F (as the wheel loads above)
+  for (const char* n : wheels) out.push_back(-F(std::string("tracklat_") + (n + 6)));
   if (out.size() != standardNames().size())
     throw Error("channels: assembled " + std::to_string(out.size()) + " values for " +
                 std::to_string(standardNames().size()) + " channels");

@@ -63,7 +63,13 @@ inline const std::vector<std::string>& derivedNames() {
       "freight_lateral_accel_g", "freight_longitudinal_accel_g", "freight_vertical_accel_g",
       // energy bookkeeping (stored + dissipated - input work = constant)
       "energy_kinetic_in_lb", "energy_potential_in_lb", "energy_dissipated_in_lb",
-      "energy_input_work_in_lb"};
+      "energy_input_work_in_lb",
+      // lateral track-spring force of each wheel (K21L..K28L): the force of the rail on the
+      // wheel, positive toward +x (left); the L of the criteria's L/V (src/studies)
+      "wheel_front_lead_left_lateral_lb", "wheel_front_lead_right_lateral_lb",
+      "wheel_front_trail_left_lateral_lb", "wheel_front_trail_right_lateral_lb",
+      "wheel_rear_lead_left_lateral_lb", "wheel_rear_lead_right_lateral_lb",
+      "wheel_rear_trail_left_lateral_lb", "wheel_rear_trail_right_lateral_lb"};
   return names;
 }
 

@@ -170,7 +170,10 @@ RunResult simulate(Engine& engine, const Scenario& scenario, const IntegratorOpt
   const long evals_before = engine.evaluationCount();
   RunResult result;
   result.series = TimeSeries(engine.channelNames());
-  result.dense = TimeSeries(summaryChannels());
+  std::vector<std::string> dense_names = summaryChannels();
+  for (const std::string& c : control.extra_dense_channels)
+    if (std::find(dense_names.begin(), dense_names.end(), c) == dense_names.end()) dense_names.push_back(c);
+  result.dense = TimeSeries(dense_names);
   const double period = control.excitation_period_s;
   if (period > 0.0) {
     result.summary_options.pp_window_s = period;
@@ -216,9 +219,9 @@ RunResult simulate(Engine& engine, const Scenario& scenario, const IntegratorOpt
 
   const std::vector<std::string>& names = engine.channelNames();
   std::vector<std::size_t> dense_index;
-  for (const auto& c : summaryChannels()) {
+  for (const auto& c : dense_names) {
     const auto it = std::find(names.begin(), names.end(), c);
-    RAILCAR_CHECK(it != names.end(), "simulate", "the engine has no channel '" + c + "' the summary needs");
+    RAILCAR_CHECK(it != names.end(), "simulate", "the engine has no channel '" + c + "' the dense samples need (summary, criteria)");
     dense_index.push_back(static_cast<std::size_t>(it - names.begin()));
   }
   std::size_t settle_index = 0;

@@ -54,6 +54,9 @@ struct RunControl {
   bool end_on_whole_cycles = false;
   /// Start from this state instead of the static equilibrium (sweep --direction).
   std::optional<Eigen::VectorXd> initial_state;
+  /// Channels recorded on the dense samples (RunResult::dense) besides summaryChannels(),
+  /// e.g. what the criteria of src/studies evaluate; each must be one of the engine's.
+  std::vector<std::string> extra_dense_channels;
 };
 
 /// The RunControl of a scenario on a vehicle: its excitation period (rail joints: rail
@@ -72,7 +75,8 @@ struct SteadyStateResult {
 
 struct RunResult {
   TimeSeries series;                   // the channels at the scenario's output interval
-  /// The summary's channels (summaryChannels()) at the integrator's own samples: the start,
+  /// The summary's channels (summaryChannels(), then RunControl::extra_dense_channels) at
+  /// the integrator's own samples: the start,
   /// then every accepted step's midpoint (dense output) and end; independent of the
   /// output interval. The summary is computed from these.
   TimeSeries dense;
