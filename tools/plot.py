@@ -9,6 +9,8 @@
     /usr/bin/python3 tools/plot.py validation DIR [--out DIR/plots] paper vs railcar with uncertainties
     /usr/bin/python3 tools/plot.py lading DIR [--out DIR/plots]   PSD vs test PSD, SRS, FDS, ratio
     /usr/bin/python3 tools/plot.py track DIR [--out DIR]          track channels and PSD vs FRA spectra
+    /usr/bin/python3 tools/plot.py regimes DIR                    criteria vs speed, worst cases (tools/plot_regimes.py)
+    /usr/bin/python3 tools/plot.py regimes-compare DIR            two designs through a suite
 
 Needs Debian's python3-matplotlib and python3-numpy (run it with /usr/bin/python3). Figures are
 drawn with the headless Agg backend; no window is ever opened. docs/plots.md describes every
@@ -1192,6 +1194,12 @@ def build_parser():
     t.add_argument("dir", metavar="DIR", help="folder written by `railcar track plot`")
     t.add_argument("--out", metavar="DIR", help="where the PNG files go (default: DIR)")
     t.set_defaults(func=plot_track)
+    sys.modules.setdefault("plot", sys.modules[__name__])   # plot_regimes shares this module's state
+    here = os.path.dirname(os.path.abspath(__file__))
+    if here not in sys.path:
+        sys.path.insert(0, here)
+    import plot_regimes   # `regimes` and `regimes-compare` (tools/plot_regimes.py, docs/regimes.md)
+    plot_regimes.add_parsers(sub)
     return p
 
 

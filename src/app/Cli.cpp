@@ -17,6 +17,7 @@
 #include "app/OptionBounds.h"
 #include "app/CompareCommand.h"
 #include "app/LadingCommand.h"
+#include "app/RegimesCommand.h"
 #include "app/Plotting.h"
 #include "app/TrackCommands.h"
 #include "app/ResultFolder.h"
@@ -250,6 +251,9 @@ int runCli(int argc, char** argv) {
   LadingOptions lading;
   auto* lading_cmd = addLadingCommand(app, lading);   // docs/lading.md
 
+  RegimesOptions regimes;
+  auto* regimes_cmd = addRegimesCommand(app, regimes);   // docs/regimes.md
+
   AnalysisCommands analysis(app);   // spectrum, sweep, modes (app/AnalysisCommands.cpp)
   TrackCommands track(app);         // track generate, check, plot (app/TrackCommands.cpp)
 
@@ -259,7 +263,7 @@ int runCli(int argc, char** argv) {
     // --help and --version exit 0; every bad command line exits 1 like every other error
     if (e.get_exit_code() == 0) return app.exit(e);
     std::cerr << "railcar: error: " << e.what() << "\nRun with --help for more information.\n";
-    return 1;
+    return regimes_cmd->parsed() ? 2 : 1;   // `regimes` keeps 1 for a failing criterion
   }
   try {
     if (*run_cmd) return runCommand(run);
@@ -271,6 +275,7 @@ int runCli(int argc, char** argv) {
     if (*audit_cmd) return runAuditCommand(audit);
     if (*damping_cmd) return runDampingCommand(damping);
     if (*lading_cmd) return runLadingCommand(lading);
+    if (*regimes_cmd) return runRegimesCommand(regimes);
     if (analysis.selected()) return analysis.run();
     if (track.selected()) return track.run();
   } catch (const std::exception& e) {

@@ -30,20 +30,23 @@ CLI::Validator checkedNumber(const NumberRange& range) {
 
 void addModelOptions(CLI::App* cmd, ModelOptions& o, ModelOptionSet which) {
   cmd->add_option("--vehicle", o.vehicle, "vehicle file (default: models/boxcar70.yaml)");
-  cmd->add_option("--scenario", o.scenario,
-                  "scenario name in models/scenarios (rocking, bounce) or a scenario file")
-      ->capture_default_str();
-  cmd->add_option("--track", o.track,
-                  "track instead of the scenario's: a geometry file (*.csv), a track spec file, or a name in "
-                  "models/tracks (paper_rocking, class3_random, ...; docs/track.md)");
+  if (which.scenario) {
+    cmd->add_option("--scenario", o.scenario,
+                    "scenario name in models/scenarios (rocking, bounce) or a scenario file")
+        ->capture_default_str();
+    cmd->add_option("--track", o.track,
+                    "track instead of the scenario's: a geometry file (*.csv), a track spec file, or a name in "
+                    "models/tracks (paper_rocking, class3_random, ...; docs/track.md)");
+  }
   if (which.speed)
     cmd->add_option("--speed-mph", o.speed_mph, "car speed, mph (default: the scenario's)")
         ->check(checkedNumber(scenario_bounds::kSpeed));
   if (which.duration)
     cmd->add_option("--duration-s", o.duration_s, "simulated time, s (default: the scenario's)")
         ->check(checkedNumber(scenario_bounds::kDuration));
-  cmd->add_option("--freight-location", o.freight_location,
-                  "freight element on the car body: cg | roof | front_floor (default: the scenario's)");
+  if (which.scenario)
+    cmd->add_option("--freight-location", o.freight_location,
+                    "freight element on the car body: cg | roof | front_floor (default: the scenario's)");
   cmd->add_option("--engine", o.engine,
                   "dynamics engine: simbody (the multibody model, docs/simbody.md) | closedform (the paper's equations, docs/model.md)")
       ->check(CLI::IsMember(engineNames()))
@@ -70,15 +73,20 @@ void addModelOptions(CLI::App* cmd, ModelOptions& o, ModelOptionSet which) {
         ->check(CLI::IsMember({"constant_damped", "variable_damped"}));
 }
 
+VehicleParameters loadVehicleOptions(const ModelOptions& o) {
+  VehicleParameters v = loadVehicle(resolveVehiclePath(o.vehicle));
+  if (o.damping == "viscous") v.damping.model = DampingModel::Viscous;
+  if (o.damping == "coulomb") v.damping.model = DampingModel::Coulomb;
+  if (o.damping == "friction_wedge") v.damping.model = DampingModel::FrictionWedge;
+  if (o.truck_type == "constant_damped") v.damping.truck_type = TruckType::ConstantDamped;
+  if (o.truck_type == "variable_damped") v.damping.truck_type = TruckType::VariableDamped;
+  if (!o.carbody.empty()) v.carbody.model = parseCarBodyModel(o.carbody, "--carbody");
+  return v;
+}
+
 Loaded loadModel(const ModelOptions& o) {
   Loaded l;
-  l.vehicle = loadVehicle(resolveVehiclePath(o.vehicle));
-  if (o.damping == "viscous") l.vehicle.damping.model = DampingModel::Viscous;
-  if (o.damping == "coulomb") l.vehicle.damping.model = DampingModel::Coulomb;
-  if (o.damping == "friction_wedge") l.vehicle.damping.model = DampingModel::FrictionWedge;
-  if (o.truck_type == "constant_damped") l.vehicle.damping.truck_type = TruckType::ConstantDamped;
-  if (o.truck_type == "variable_damped") l.vehicle.damping.truck_type = TruckType::VariableDamped;
-  if (!o.carbody.empty()) l.vehicle.carbody.model = parseCarBodyModel(o.carbody, "--carbody");
+  l.vehicle = loadVehicleOptions(o);
   l.scenario = loadScenario(resolveScenarioPath(o.scenario), l.vehicle);
   applyScenarioOverrides(l.scenario, o.speed_mph, o.duration_s, o.freight_location, l.vehicle);
   if (!o.track.empty()) l.scenario.track = trackFromArgument(o.track, tracksDirectory());

@@ -29,12 +29,13 @@ struct ModelOptions {
   std::string track;                   // empty: the scenario's track (docs/track.md)
 };
 
-/// Which of the optional model options a command takes (--vehicle, --scenario,
-/// --freight-location and --engine are always there).
+/// Which of the optional model options a command takes (--vehicle and --engine are always
+/// there; --scenario, --track and --freight-location unless `scenario` is false).
 struct ModelOptionSet {
   bool speed = false;
   bool duration = false;
   bool damping = true;
+  bool scenario = true;   // --scenario, --track, --freight-location (false: a command that builds its own runs)
 };
 
 /// The one check of every numeric option: a finite number within `range`, else CLI11's error
@@ -52,6 +53,8 @@ struct Loaded {
 /// Loads the vehicle and scenario files and applies the damping, speed, duration
 /// and freight-location options (errors name the file and key, or the option).
 Loaded loadModel(const ModelOptions& o);
+/// The vehicle file of the options with the damping, truck-type and car-body options applied.
+VehicleParameters loadVehicleOptions(const ModelOptions& o);
 
 /// The engine settings of the options (--closedform-variant).
 EngineSettings engineSettings(const ModelOptions& o);

@@ -70,7 +70,7 @@ std::string plotInterpreter() {
 
 std::string plotScript() { return std::string(RAILCAR_SOURCE_DIR) + "/tools/plot.py"; }
 
-PlotStatus plotDirectory(const std::string& kind, const std::string& dir, std::ostream& diagnostics) {
+PlotStatus plotDirectory(const std::string& kind, const std::string& dir, std::ostream& diagnostics, bool quiet) {
   // the run's own output comes first
   std::cout.flush();
   std::fflush(stdout);
@@ -91,7 +91,7 @@ PlotStatus plotDirectory(const std::string& kind, const std::string& dir, std::o
     diagnostics << "railcar: plot failed: the plotting tool " << script << " is missing; the run's files are written\n";
     return PlotStatus::Failed;
   }
-  const SpawnResult r = spawnAndWait({python, script, kind, dir}, false);
+  const SpawnResult r = spawnAndWait({python, script, kind, dir}, quiet);
   if (!r.started) {
     diagnostics << "railcar: plot failed: cannot start " << python << ": " << std::strerror(r.error)
                 << "; the run's files are written\n";

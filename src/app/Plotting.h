@@ -27,6 +27,8 @@ std::string plotScript();
 PlotStatus plotRunDirectory(const std::string& dir, std::ostream& diagnostics);
 
 /// The same for another figure kind of tools/plot.py ("compare", "sweep"): `plot.py KIND DIR`.
-PlotStatus plotDirectory(const std::string& kind, const std::string& dir, std::ostream& diagnostics);
+/// `quiet`: the tool's own output (the files it wrote) is discarded (e.g. under --json).
+PlotStatus plotDirectory(const std::string& kind, const std::string& dir, std::ostream& diagnostics,
+                         bool quiet = false);
 
 }  // namespace railcar::app

@@ -1,0 +1,183 @@
+#include "app/RegimesCommand.h"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+
+#include "app/OptionBounds.h"
+#include "app/Plotting.h"
+#include "app/ResultFolder.h"
+#include "core/Error.h"
+#include "output/CsvWriter.h"
+#include "scenario/ScenarioLoader.h"
+#include "studies/RegimeReport.h"
+#include "studies/RegimeStudy.h"
+
+namespace railcar::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kExitPass = 0, kExitFail = 1, kExitError = 2;
+
+std::vector<std::string> regimesFolderEntries() { return {"results.json", "report.md", "figures", "worst_cases"}; }
+std::vector<std::string> regimesCompareEntries() { return {"compare.json", "compare.md", "figures"}; }
+
+std::string resolveSuitePath(const std::string& arg) {
+  if (fs::is_regular_file(arg)) return arg;
+  if (arg.find('/') == std::string::npos) {
+    const std::string p = modelsDirectory() + "/suites/" + arg + ".yaml";
+    if (fs::is_regular_file(p)) return p;
+  }
+  throw Error("--suite: expected a suite file or a name in " + modelsDirectory() + "/suites, got '" + arg + "'");
+}
+
+nlohmann::json readResults(const std::string& dir) {
+  const std::string path = fs::is_directory(dir) ? dir + "/results.json" : dir;
+  std::ifstream in(path);
+  if (!in) throw Error("--compare: cannot read " + path + " (a folder written by `railcar regimes --out`)");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const std::exception& e) {
+    throw Error("--compare: " + path + " is not valid JSON: " + e.what());
+  }
+}
+
+/// The criterion channels of the worst case, on its output grid.
+TimeSeries criterionHistory(const TimeSeries& s) {
+  TimeSeries out(studies::criterionChannels());
+  std::vector<double> row(studies::criterionChannels().size());
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    for (std::size_t k = 0; k < row.size(); ++k) row[k] = s.column(studies::criterionChannels()[k])[i];
+    out.append(s.time()[i], row);
+  }
+  return out;
+}
+
+/// Draws DIR/figures with `plot.py KIND DIR` unless disabled; "" when drawn, else why not.
+std::string drawFigures(const std::string& kind, const std::string& dir, const RegimesOptions& o) {
+  if (o.no_plots) return "--no-plots was given";
+  std::ostringstream diag;
+  const PlotStatus st = plotDirectory(kind, dir, diag, o.json || o.quiet);
+  if (st == PlotStatus::Plotted) return "";
+  std::string note = diag.str();
+  while (!note.empty() && note.back() == '\n') note.pop_back();
+  std::cerr << note << "\n";
+  return note.empty() ? "the plotting tool failed" : note;
+}
+
+int compareCommand(const RegimesOptions& o) {
+  const nlohmann::json a = readResults(o.compare[0]), b = readResults(o.compare[1]);
+  const studies::Suite suite = studies::loadSuite(resolveSuitePath(o.suite));
+  if (a.at("suite") != suite.name || b.at("suite") != suite.name)
+    throw Error("--compare: the results are not of suite '" + suite.name + "' (" + suite.source_file + ")");
+  const std::string la = fs::path(o.compare[0]).filename().string(), lb = fs::path(o.compare[1]).filename().string();
+  nlohmann::json c = studies::compareResults(a, b, la.empty() ? "A" : la, lb.empty() || lb == la ? "B" : lb);
+  ResultFolder folder(o.out.empty() ? defaultOutputFolder("regimes-compare-", suite.name) : o.out,
+                      regimesCompareEntries());
+  writeTextFileAtomically(folder.file("compare.json"), c.dump(2) + "\n");
+  // plot.py reads both results from the paths in compare.json
+  c["results"] = {fs::absolute(o.compare[0]).string(), fs::absolute(o.compare[1]).string()};
+  writeTextFileAtomically(folder.file("compare.json"), c.dump(2) + "\n");
+  fs::create_directories(folder.file("figures"));
+  const std::string note = drawFigures("regimes-compare", folder.file(""), o);
+  writeTextFileAtomically(folder.file("compare.md"), studies::compareMarkdown(c, note));
+  folder.commit();
+  if (o.json) std::cout << c.dump(2) << "\n";
+  else std::cout << studies::compareMarkdown(c, note) << "\nwrote " << folder.destination() << "/compare.md\n";
+  return kExitPass;
+}
+
+int studyCommand(const RegimesOptions& o) {
+  const studies::Suite suite = studies::loadSuite(resolveSuitePath(o.suite));
+  const VehicleParameters vehicle = loadVehicleOptions(o.model);
+  studies::StudyOptions so;
+  so.engine = o.model.engine;
+  so.engine_settings = engineSettings(o.model);
+  so.integrator = defaultIntegratorOptions(o.model.engine);
+  if (o.rtol) {
+    so.integrator->relative_tolerance = *o.rtol;
+    so.integrator->absolute_tolerance = *o.rtol * 1e-2;
+  }
+  so.jobs = o.jobs;
+  // the destination is checked before the runs (a folder of other files is refused)
+  ResultFolder folder(o.out, regimesFolderEntries());
+  ProgressBar bar(o.quiet || o.json);
+  const auto start = std::chrono::steady_clock::now();
+  const studies::StudyResult r = studies::runStudy(suite, vehicle, so, [&](std::size_t done, std::size_t total) {
+    if (!bar.enabled()) return;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double left = elapsed / static_cast<double>(done) * static_cast<double>(total - done);
+    char suffix[96];
+    std::snprintf(suffix, sizeof suffix, "%zu/%zu cases, %.0f s left   ", done, total, left);
+    bar.draw(static_cast<double>(done) / static_cast<double>(total), suffix);
+  });
+  const nlohmann::json j = studies::studyJson(r, suite);
+  writeTextFileAtomically(folder.file("results.json"), j.dump(2) + "\n");
+  fs::create_directories(folder.file("worst_cases"));
+  fs::create_directories(folder.file("figures"));
+  for (const studies::RegimeResult& g : r.regimes)
+    writeTimeSeriesCsv(criterionHistory(g.worst_history), folder.file("worst_cases/" + g.name + ".csv"));
+  const std::string note = drawFigures("regimes", folder.file(""), o);
+  writeTextFileAtomically(folder.file("report.md"), studies::regimesReportMarkdown(j, note));
+  folder.commit();
+  if (o.json) {
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << "suite " << r.suite << ": " << (r.pass ? "PASS" : "FAIL") << " (" << r.cases << " cases, "
+              << r.wall_time_s << " s on " << r.jobs << " threads)\n";
+    for (const nlohmann::json& g : j.at("regimes")) {
+      std::cout << "  " << g.at("name").get<std::string>() << ": " << g.at("verdict").get<std::string>();
+      if (!g.at("governing").is_null())
+        std::cout << ", governing " << g.at("governing").at("criterion").get<std::string>() << " = "
+                  << g.at("governing").at("value").get<double>() << " " << g.at("governing").at("unit").get<std::string>()
+                  << " (limit " << g.at("governing").at("limit").get<double>() << ") at "
+                  << g.at("worst_speed_mph").get<double>() << " mph";
+      std::cout << "\n";
+    }
+    for (const studies::NotModeled& n : r.not_modeled) std::cout << "  " << n.regime << ": not modeled\n";
+    std::cout << "wrote " << folder.destination() << "/report.md\n";
+  }
+  return r.pass ? kExitPass : kExitFail;
+}
+
+}  // namespace
+
+CLI::App* addRegimesCommand(CLI::App& app, RegimesOptions& o) {
+  auto* cmd = app.add_subcommand(
+      "regimes",
+      "service-worthiness study: every regime x speed of a suite judged against its criteria; DIR/results.json, "
+      "DIR/report.md (docs/regimes.md). Exit 0: all pass, 1: a criterion fails, 2: error");
+  cmd->add_option("--suite", o.suite, "suite file or a name in models/suites (tangent-track)")->required();
+  addModelOptions(cmd, o.model, ModelOptionSet{false, false, true, false});
+  cmd->add_option("--rtol", o.rtol, "dopri5 relative tolerance (default: the engine's, docs/performance.md)")
+      ->check(checkedNumber(option_bounds::kRtol));
+  cmd->add_option("--jobs", o.jobs, "worker threads (default: all cores); results do not depend on it")
+      ->check(CLI::Range(1, 256));
+  cmd->add_option("--out", o.out, "result folder (required for a study; --compare: default out/regimes-compare-SUITE)");
+  cmd->add_option("--compare", o.compare, "DIR_A DIR_B: two result folders of this suite side by side")
+      ->expected(2);
+  cmd->add_flag("--json", o.json, "print results.json (or compare.json) on stdout");
+  cmd->add_flag("--quiet", o.quiet, "no progress bar");
+  cmd->add_flag("--no-plots", o.no_plots, "do not draw figures (report.md without them)");
+  return cmd;
+}
+
+int runRegimesCommand(const RegimesOptions& o) {
+  try {
+    if (!o.compare.empty()) return compareCommand(o);
+    if (o.out.empty()) throw Error("regimes: --out DIR is required (the result folder)");
+    return studyCommand(o);
+  } catch (const std::exception& e) {
+    std::cerr << "railcar: error: " << e.what() << "\n";
+    return kExitError;
+  }
+}
+
+}  // namespace railcar::app

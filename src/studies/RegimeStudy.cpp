@@ -1,0 +1,260 @@
+#include "studies/RegimeStudy.h"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <thread>
+
+#include "core/Error.h"
+#include "core/NumberText.h"
+#include "scenario/ScenarioLoader.h"
+#include "validation/Parallel.h"
+
+namespace railcar::studies {
+
+namespace {
+
+const char* dampingModelName(DampingModel m) {
+  return m == DampingModel::Coulomb ? "coulomb" : m == DampingModel::FrictionWedge ? "friction_wedge" : "viscous";
+}
+
+struct Case {
+  std::size_t regime = 0;
+  std::size_t index = 0;   // within the regime
+  Scenario scenario;
+  RunControl control;
+};
+
+Scenario caseScenario(const Regime& g, double speed_mph, const VehicleParameters& vehicle) {
+  Scenario sc;
+  sc.name = g.name + " at " + roundTripText(speed_mph) + " mph";
+  sc.source_file = g.source_file;
+  sc.speed_mph = speed_mph;
+  sc.duration_s = g.durationAt(speed_mph);
+  sc.output_interval_s = g.output_interval_s;
+  sc.initial_equilibrium = g.initial_equilibrium;
+  sc.track = g.track;
+  sc.coupler = CouplerInput{0.0, 0.0};
+  sc.freight = freightLocationPreset(g.freight_location, vehicle);
+  try {
+    applyScenarioOverrides(sc, speed_mph, sc.duration_s, "", vehicle);
+  } catch (const Error& e) {
+    throw InputError(g.source_file, "speeds_mph", std::string("at ") + roundTripText(speed_mph) + " mph: " + e.what());
+  }
+  return sc;
+}
+
+/// The criterion channels at the static equilibrium on level track.
+StaticReference staticReference(Engine& engine, const VehicleParameters& vehicle) {
+  const Eigen::VectorXd y = engine.stateAtRest(engine.staticEquilibrium(RailInputs{}));
+  std::vector<double> values;
+  engine.channels(0.0, y, values);
+  const std::vector<std::string>& names = engine.channelNames();
+  StaticReference ref;
+  for (std::size_t i = 0; i < names.size() && i < values.size(); ++i) ref.values[names[i]] = values[i];
+  ref.travel_to_solid_in = vehicle.suspension.travel_to_solid_in;
+  return ref;
+}
+
+}  // namespace
+
+StudyResult runStudy(const Suite& suite, const VehicleParameters& vehicle, const StudyOptions& options,
+                     const StudyProgress& progress) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  StudyResult out;
+  out.suite = suite.name;
+  out.suite_file = suite.source_file;
+  out.criteria_file = suite.criteria.source_file;
+  out.criteria_notice = suite.criteria.notice;
+  out.vehicle = vehicle.source_file.empty() ? vehicle.name : vehicle.source_file;
+  out.damping = dampingModelName(vehicle.damping.model);
+  out.truck_type = vehicle.damping.truck_type == TruckType::VariableDamped ? "variable_damped" : "constant_damped";
+  out.not_modeled = suite.not_modeled;
+
+  // Plan every case (and fail on a bad regime) before running any.
+  std::vector<Case> cases;
+  for (std::size_t gi = 0; gi < suite.regimes.size(); ++gi) {
+    const Regime& g = suite.regimes[gi];
+    RegimeResult rr;
+    rr.name = g.name;
+    rr.description = g.description;
+    rr.source_file = g.source_file;
+    const std::vector<double> speeds = g.speeds.speeds();
+    for (std::size_t k = 0; k < speeds.size(); ++k) {
+      Case c;
+      c.regime = gi;
+      c.index = k;
+      c.scenario = caseScenario(g, speeds[k], vehicle);
+      c.control = runControlFor(c.scenario, vehicle);
+      if (g.run.mode == RunMode::SteadyState) {
+        c.control.steady_state.enabled = true;
+        c.control.steady_state.tolerance = g.run.tolerance;
+        c.control.steady_state.cycles = g.run.cycles;
+        c.control.steady_state.max_duration_s = g.run.max_duration_s;
+        c.control.steady_state.channel = g.run.channel;
+      }
+      c.control.extra_dense_channels = criterionChannels();
+      cases.push_back(std::move(c));
+      CaseResult cr;
+      cr.speed_mph = speeds[k];
+      rr.cases.push_back(cr);
+    }
+    if (g.run.mode == RunMode::SteadyState) {
+      const double shortest = g.shortestRun_s(g.track.excitationWavelengthIn(vehicle.track.rail_length_in));
+      for (const std::string& id : g.criteria) {
+        const Criterion* c = suite.criteria.find(id);
+        if (c && c->window_s > shortest)
+          throw InputError(g.source_file, "criteria",
+                           "criterion " + id + " has a window of " + roundTripText(c->window_s) + " s (" +
+                               suite.criteria.source_file + ": criteria." + id + ".window_s), longer than this "
+                               "regime's shortest run (" + roundTripText(shortest) + " s)");
+      }
+    }
+    out.regimes.push_back(std::move(rr));
+  }
+  // the engine's own name (e.g. closedform-corrected) labels the result; an unknown name fails here
+  out.engine = makeEngine(options.engine, vehicle, cases.front().scenario, options.engine_settings)->name();
+  const IntegratorOptions integrator = options.integrator ? *options.integrator : defaultIntegratorOptions(options.engine);
+
+  std::mutex mutex;
+  std::size_t done = 0;
+  // per regime: the key (normalized margin, case index) of the worst case so far
+  std::vector<std::pair<double, std::size_t>> worst(out.regimes.size(),
+                                                    {std::numeric_limits<double>::infinity(), 0});
+  std::vector<bool> have_worst(out.regimes.size(), false);
+  validation::parallelFor(cases.size(), options.jobs, [&](std::size_t i) {
+    const Case& c = cases[i];
+    const Regime& g = suite.regimes[c.regime];
+    auto engine = makeEngine(options.engine, vehicle, c.scenario, options.engine_settings);
+    const StaticReference ref = staticReference(*engine, vehicle);
+    RunResult run;
+    try {
+      run = simulate(*engine, c.scenario, integrator, {}, c.control);
+    } catch (const Error& e) {
+      throw Error(g.source_file + ": at " + roundTripText(c.scenario.speed_mph) + " mph: " + e.what());
+    }
+    CaseResult cr;
+    cr.speed_mph = c.scenario.speed_mph;
+    cr.duration_s = run.dense.time().back();
+    cr.evaluations = run.evaluations;
+    cr.settled = !run.steady_state.requested || run.steady_state.settled;
+    cr.normalized_margin = std::numeric_limits<double>::infinity();
+    for (const std::string& id : g.criteria) {
+      const Criterion& crit = *suite.criteria.find(id);
+      CriterionResult res;
+      try {
+        res = evaluateCriterion(crit, run.dense, ref, run.summary_options.pp_window_s);
+      } catch (const Error& e) {
+        throw Error(g.source_file + ": at " + roundTripText(c.scenario.speed_mph) + " mph: " + e.what());
+      }
+      if (res.judged) {
+        cr.pass = cr.pass && res.pass;
+        if (res.normalized_margin < cr.normalized_margin) {
+          cr.normalized_margin = res.normalized_margin;
+          cr.governing = id;
+        }
+      }
+      cr.criteria.push_back(res);
+    }
+    if (cr.governing.empty()) cr.normalized_margin = 0.0;
+    std::lock_guard<std::mutex> lock(mutex);
+    RegimeResult& rr = out.regimes[c.regime];
+    const std::pair<double, std::size_t> key{cr.normalized_margin, c.index};
+    if (!have_worst[c.regime] || key < worst[c.regime]) {
+      worst[c.regime] = key;
+      have_worst[c.regime] = true;
+      rr.worst_case = c.index;
+      rr.worst_history = std::move(run.series);
+    }
+    rr.cases[c.index] = std::move(cr);
+    ++done;
+    if (progress) progress(done, cases.size());
+  });
+  for (RegimeResult& rr : out.regimes) {
+    for (const CaseResult& cr : rr.cases) {
+      rr.pass = rr.pass && cr.pass;
+      rr.judged = rr.judged || !cr.governing.empty();
+    }
+    out.pass = out.pass && rr.pass;
+  }
+  out.cases = cases.size();
+  const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  out.jobs = static_cast<int>(std::min<std::size_t>(cases.size(), options.jobs > 0 ? options.jobs : hw));
+  out.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return out;
+}
+
+nlohmann::json studyJson(const StudyResult& r, const Suite& suite) {
+  using nlohmann::json;
+  json j;
+  j["schema"] = "railcar-regimes-results-1";
+  j["suite"] = r.suite;
+  j["suite_file"] = r.suite_file;
+  j["criteria_file"] = r.criteria_file;
+  j["notice"] = r.criteria_notice;
+  j["vehicle"] = r.vehicle;
+  j["engine"] = r.engine;
+  j["damping"] = r.damping;
+  j["truck_type"] = r.truck_type;
+  j["verdict"] = r.pass ? "pass" : "fail";
+  j["cases"] = r.cases;
+  j["criteria"] = json::object();
+  for (const Criterion& c : suite.criteria.criteria) {
+    const QuantityDefinition* q = findQuantity(c.quantity);
+    json d = {{"quantity", c.quantity}, {"evaluation", evaluationName(c.evaluation)},
+              {"unit", c.evaluation == Evaluation::LongestInterval ? "s" : q->unit},
+              {"limit", c.limit ? json(*c.limit) : json(nullptr)},
+              {"limit_type", isLowerLimit(c.evaluation) ? "lower" : "upper"}, {"source", c.source}};
+    if (needsWindow(c.evaluation) || c.window_s > 0.0) d["window_s"] = c.window_s;
+    if (q->needs_vertical_floor) d["v_floor_fraction"] = c.v_floor_fraction;
+    j["criteria"][c.id] = d;
+  }
+  j["regimes"] = json::array();
+  for (std::size_t gi = 0; gi < r.regimes.size(); ++gi) {
+    const RegimeResult& g = r.regimes[gi];
+    const Regime& reg = suite.regimes[gi];
+    json jr;
+    jr["name"] = g.name;
+    jr["file"] = g.source_file;
+    jr["description"] = g.description;
+    jr["criteria"] = reg.criteria;
+    jr["verdict"] = !g.judged ? "reported" : g.pass ? "pass" : "fail";
+    const CaseResult& w = g.cases[g.worst_case];
+    jr["worst_speed_mph"] = w.speed_mph;
+    jr["governing_criterion"] = w.governing.empty() ? json(nullptr) : json(w.governing);
+    jr["worst_normalized_margin"] = w.governing.empty() ? json(nullptr) : json(w.normalized_margin);
+    jr["governing"] = nullptr;   // the governing criterion at the worst speed: value, limit, margin
+    for (std::size_t k = 0; k < w.criteria.size(); ++k)
+      if (reg.criteria[k] == w.governing)
+        jr["governing"] = {{"criterion", w.governing}, {"value", w.criteria[k].value}, {"unit", w.criteria[k].unit},
+                           {"component", w.criteria[k].component}, {"limit", *w.criteria[k].limit},
+                           {"margin", w.criteria[k].margin}, {"pass", w.criteria[k].pass}};
+    json speeds = json::array();
+    for (const CaseResult& c : g.cases) {
+      json jc;
+      jc["speed_mph"] = c.speed_mph;
+      jc["pass"] = c.pass;
+      jc["governing_criterion"] = c.governing.empty() ? json(nullptr) : json(c.governing);
+      jc["duration_s"] = c.duration_s;
+      jc["settled"] = c.settled;
+      jc["force_evaluations"] = c.evaluations;
+      jc["criteria"] = json::object();
+      for (std::size_t k = 0; k < c.criteria.size(); ++k) {
+        json x = criterionResultJson(c.criteria[k], *suite.criteria.find(reg.criteria[k]));
+        x.erase("id");
+        jc["criteria"][reg.criteria[k]] = x;
+      }
+      speeds.push_back(jc);
+    }
+    jr["speeds"] = speeds;
+    j["regimes"].push_back(jr);
+  }
+  j["not_modeled"] = json::array();
+  for (const NotModeled& n : r.not_modeled) j["not_modeled"].push_back({{"regime", n.regime}, {"reason", n.reason}});
+  j["jobs"] = r.jobs;
+  j["wall_time_s"] = r.wall_time_s;
+  return j;
+}
+
+}  // namespace railcar::studies
