@@ -101,7 +101,8 @@ def _worst_case(csv_path, g, doc, out, written):
     gov = g["governing"]
     title = f"{g['name']}: worst case, {P.fmt(g['worst_speed_mph'])} mph"
     if gov is not None:
-        title += f" (governing {gov['criterion']} = {P.fmt(gov['value'])} {gov['unit']}, limit {P.fmt(gov['limit'])})"
+        unit = "" if gov["unit"] == "1" else " " + gov["unit"]
+        title += f" (governing {gov['criterion']} = {P.fmt(gov['value'])}{unit}, limit {P.fmt(gov['limit'])})"
     fig, axes = P.new_figure(len(WORST_PANELS), title, height_per_row=1.8)
     for ax, (label, names) in zip(axes, WORST_PANELS):
         for k, n in enumerate(names):

@@ -136,7 +136,8 @@ int studyCommand(const RegimesOptions& o) {
       std::cout << "  " << g.at("name").get<std::string>() << ": " << g.at("verdict").get<std::string>();
       if (!g.at("governing").is_null())
         std::cout << ", governing " << g.at("governing").at("criterion").get<std::string>() << " = "
-                  << g.at("governing").at("value").get<double>() << " " << g.at("governing").at("unit").get<std::string>()
+                  << g.at("governing").at("value").get<double>()
+                  << (g.at("governing").at("unit") == "1" ? "" : " " + g.at("governing").at("unit").get<std::string>())
                   << " (limit " << g.at("governing").at("limit").get<double>() << ") at "
                   << g.at("worst_speed_mph").get<double>() << " mph";
       std::cout << "\n";

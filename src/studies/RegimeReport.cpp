@@ -21,6 +21,9 @@ std::string num(const json& v, int digits = 4) {
   return s.str();
 }
 
+/// " UNIT", or "" for a ratio (unit "1").
+std::string unitSuffix(const json& unit) { return unit == "1" ? "" : " " + unit.get<std::string>(); }
+
 std::string verdictText(const json& pass) { return pass.is_null() ? "reported" : pass.get<bool>() ? "pass" : "**FAIL**"; }
 
 /// The worst value of criterion `id` over a regime's speeds: (case index, or -1).
@@ -64,7 +67,8 @@ std::string regimesReportMarkdown(const json& r, const std::string& figures_note
       continue;
     }
     o << gov.at("criterion").get<std::string>() << " (" << gov.at("component").get<std::string>() << ") | "
-      << num(g.at("worst_speed_mph")) << " | " << num(gov.at("value")) << " " << gov.at("unit").get<std::string>()
+      << num(g.at("worst_speed_mph")) << " | " << num(gov.at("value"))
+      << unitSuffix(gov.at("unit"))
       << " | " << num(gov.at("limit")) << " | " << num(gov.at("margin")) << " | "
       << (g.at("verdict") == "pass" ? "pass" : "**FAIL**") << " |\n";
   }
@@ -84,8 +88,8 @@ std::string regimesReportMarkdown(const json& r, const std::string& figures_note
     o << "| " << it.key() << " | " << c.at("quantity").get<std::string>() << " | " << c.at("evaluation").get<std::string>()
       << " | " << (c.contains("window_s") ? num(c.at("window_s")) : "-") << " | "
       << (c.at("limit").is_null() ? std::string("none (reported)")
-                                  : (c.at("limit_type") == "lower" ? ">= " : "<= ") + num(c.at("limit")) + " " +
-                                        c.at("unit").get<std::string>())
+                                  : (c.at("limit_type") == "lower" ? ">= " : "<= ") + num(c.at("limit")) +
+                                        unitSuffix(c.at("unit")))
       << " | " << c.at("source").get<std::string>() << " |\n";
   }
   if (!figures_note.empty()) o << "\nFigures were not drawn: " << figures_note << "\n";
@@ -173,8 +177,10 @@ std::string compareMarkdown(const json& c, const std::string& figures_note) {
     o << "| criterion | limit | " << la << ": worst (at mph) | " << lb << ": worst (at mph) |\n|---|---|---|---|\n";
     for (const json& k : g.at("criteria")) {
       o << "| " << k.at("criterion").get<std::string>() << " | "
-        << (k.at("limit").is_null() ? std::string("none") : (k.at("limit_type") == "lower" ? ">= " : "<= ") + num(k.at("limit")))
-        << " " << k.at("unit").get<std::string>() << " |";
+        << (k.at("limit").is_null() ? std::string("none")
+                                    : (k.at("limit_type") == "lower" ? ">= " : "<= ") + num(k.at("limit")) +
+                                          unitSuffix(k.at("unit")))
+        << " |";
       for (const json& d : k.at("designs"))
         o << " " << num(d.at("worst_value")) << " (" << num(d.at("speed_mph")) << ") " << verdictText(d.at("pass")) << " |";
       o << "\n";

@@ -100,17 +100,8 @@ StudyResult runStudy(const Suite& suite, const VehicleParameters& vehicle, const
       cr.speed_mph = speeds[k];
       rr.cases.push_back(cr);
     }
-    if (g.run.mode == RunMode::SteadyState) {
-      const double shortest = g.shortestRun_s(g.track.excitationWavelengthIn(vehicle.track.rail_length_in));
-      for (const std::string& id : g.criteria) {
-        const Criterion* c = suite.criteria.find(id);
-        if (c && c->window_s > shortest)
-          throw InputError(g.source_file, "criteria",
-                           "criterion " + id + " has a window of " + roundTripText(c->window_s) + " s (" +
-                               suite.criteria.source_file + ": criteria." + id + ".window_s), longer than this "
-                               "regime's shortest run (" + roundTripText(shortest) + " s)");
-      }
-    }
+    if (g.run.mode == RunMode::SteadyState)
+      checkWindows(g, suite.criteria, g.shortestRun_s(g.track.excitationWavelengthIn(vehicle.track.rail_length_in)));
     out.regimes.push_back(std::move(rr));
   }
   // the engine's own name (e.g. closedform-corrected) labels the result; an unknown name fails here

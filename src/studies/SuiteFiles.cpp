@@ -240,17 +240,22 @@ Regime loadRegime(const std::string& path, const CriteriaSet* criteria) {
         throw InputError(path, "criteria", "expected criteria of " + criteria->source_file + " (" +
                                                yaml::joinNames(ids) + "), got \"" + id + "\"");
       if (!seen.insert(id).second) throw InputError(path, "criteria", "criterion \"" + id + "\" is listed twice");
-      if (r.run.mode != RunMode::SteadyState) {
-        const double shortest = r.shortestRun_s(0.0);
-        if (c->window_s > shortest)
-          throw InputError(path, "criteria",
-                           "criterion " + id + " has a window of " + roundTripText(c->window_s) + " s (" +
-                               criteria->source_file + ": criteria." + id + ".window_s), longer than this regime's "
-                               "shortest run (" + roundTripText(shortest) + " s)");
-      }
     }
+    // steady state: checked by the study, which knows the vehicle's rail length
+    if (r.run.mode != RunMode::SteadyState) checkWindows(r, *criteria, r.shortestRun_s(0.0));
   }
   return r;
+}
+
+void checkWindows(const Regime& r, const CriteriaSet& criteria, double shortest) {
+  for (const std::string& id : r.criteria) {
+    const Criterion* c = criteria.find(id);
+    if (c && c->window_s > shortest)
+      throw InputError(r.source_file, "criteria",
+                       "criterion " + id + " has a window of " + roundTripText(c->window_s) + " s (" +
+                           criteria.source_file + ": criteria." + id + ".window_s), longer than this regime's "
+                           "shortest run (" + roundTripText(shortest) + " s)");
+  }
 }
 
 Suite loadSuite(const std::string& path) {

@@ -78,6 +78,9 @@ CriteriaSet loadCriteria(const std::string& path);
 /// Loads a regime; with `criteria`, every id it lists must be defined there and no window may
 /// exceed the regime's shortest fixed-length run.
 Regime loadRegime(const std::string& path, const CriteriaSet* criteria = nullptr);
+/// Throws InputError(regime file, "criteria", ...) when a criterion of the regime has a window
+/// longer than `shortest_run_s` (Regime::shortestRun_s).
+void checkWindows(const Regime& r, const CriteriaSet& criteria, double shortest_run_s);
 /// Loads a suite and the criteria and regime files it names (bare names: models/criteria/NAME.yaml,
 /// models/regimes/NAME.yaml; paths: relative to the suite's folder).
 Suite loadSuite(const std::string& path);

@@ -91,6 +91,25 @@ TEST(RegimesCommand, ResultsDoNotDependOnJobsAndTheVerdictSetsTheExitStatus) {
   EXPECT_NE(readText(d.file("cmp/compare.md")).find("| roll | <= 6 deg |"), std::string::npos);
 }
 
+bool isPng(const std::string& path) { return readText(path).substr(0, 8) == "\x89PNG\r\n\x1a\n"; }
+
+TEST(RegimesCommand, FiguresAreDrawnByPlotPyAndLinkedFromTheReport) {
+  TempDir d;
+  writeTinySuite(d, "6.0");
+  const std::string base = "regimes --engine closedform --quiet --suite " + d.file("suite.yaml");
+  const auto r = runRailcar(base + " --out " + d.file("a"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* f : {"a/figures/rock_criteria.png", "a/figures/rock_worst_case.png", "a/figures/bump_criteria.png",
+                        "a/figures/bump_worst_case.png"})
+    EXPECT_TRUE(isPng(d.file(f))) << f;
+  const std::string report = readText(d.file("a/report.md"));
+  EXPECT_NE(report.find("](figures/rock_criteria.png)"), std::string::npos);
+  EXPECT_NE(report.find("](figures/rock_worst_case.png)"), std::string::npos);
+  const auto c = runRailcar(base + " --compare " + d.file("a") + " " + d.file("a") + " --out " + d.file("c"));
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  EXPECT_TRUE(isPng(d.file("c/figures/compare_rock.png")));
+}
+
 TEST(RegimesCommand, ErrorsExitWith2AndWriteNothing) {
   TempDir d;
   writeTinySuite(d, "6.0");
