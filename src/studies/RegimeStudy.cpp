@@ -45,12 +45,17 @@ Scenario caseScenario(const Regime& g, double speed_mph, const VehicleParameters
   return sc;
 }
 
-/// The criterion channels at the static equilibrium on level track.
-StaticReference staticReference(Engine& engine, const VehicleParameters& vehicle) {
-  const Eigen::VectorXd y = engine.stateAtRest(engine.staticEquilibrium(RailInputs{}));
+/// The criterion channels at the static equilibrium on level track: on an engine of the case
+/// with no track at all, since channels() applies the rail inputs of its time (a rail-joint
+/// track is not level at t = 0).
+StaticReference staticReference(const Scenario& scenario, const VehicleParameters& vehicle, const StudyOptions& o) {
+  Scenario level = scenario;
+  level.track = TrackSpec{};
+  auto engine = makeEngine(o.engine, vehicle, level, o.engine_settings);
+  const Eigen::VectorXd y = engine->stateAtRest(engine->staticEquilibrium(RailInputs{}));
   std::vector<double> values;
-  engine.channels(0.0, y, values);
-  const std::vector<std::string>& names = engine.channelNames();
+  engine->channels(0.0, y, values);
+  const std::vector<std::string>& names = engine->channelNames();
   StaticReference ref;
   for (std::size_t i = 0; i < names.size() && i < values.size(); ++i) ref.values[names[i]] = values[i];
   ref.travel_to_solid_in = vehicle.suspension.travel_to_solid_in;
@@ -117,8 +122,8 @@ StudyResult runStudy(const Suite& suite, const VehicleParameters& vehicle, const
   validation::parallelFor(cases.size(), options.jobs, [&](std::size_t i) {
     const Case& c = cases[i];
     const Regime& g = suite.regimes[c.regime];
+    const StaticReference ref = staticReference(c.scenario, vehicle, options);
     auto engine = makeEngine(options.engine, vehicle, c.scenario, options.engine_settings);
-    const StaticReference ref = staticReference(*engine, vehicle);
     RunResult run;
     try {
       run = simulate(*engine, c.scenario, integrator, {}, c.control);
