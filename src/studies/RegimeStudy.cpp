@@ -45,10 +45,12 @@ Scenario caseScenario(const Regime& g, double speed_mph, const VehicleParameters
   return sc;
 }
 
+}  // namespace
+
 /// The criterion channels at the static equilibrium on level track: on an engine of the case
 /// with no track at all, since channels() applies the rail inputs of its time (a rail-joint
 /// track is not level at t = 0).
-StaticReference staticReference(const Scenario& scenario, const VehicleParameters& vehicle, const StudyOptions& o) {
+StaticReference levelTrackReference(const Scenario& scenario, const VehicleParameters& vehicle, const StudyOptions& o) {
   Scenario level = scenario;
   level.track = TrackSpec{};
   auto engine = makeEngine(o.engine, vehicle, level, o.engine_settings);
@@ -61,8 +63,6 @@ StaticReference staticReference(const Scenario& scenario, const VehicleParameter
   ref.travel_to_solid_in = vehicle.suspension.travel_to_solid_in;
   return ref;
 }
-
-}  // namespace
 
 StudyResult runStudy(const Suite& suite, const VehicleParameters& vehicle, const StudyOptions& options,
                      const StudyProgress& progress) {
@@ -122,7 +122,7 @@ StudyResult runStudy(const Suite& suite, const VehicleParameters& vehicle, const
   validation::parallelFor(cases.size(), options.jobs, [&](std::size_t i) {
     const Case& c = cases[i];
     const Regime& g = suite.regimes[c.regime];
-    const StaticReference ref = staticReference(c.scenario, vehicle, options);
+    const StaticReference ref = levelTrackReference(c.scenario, vehicle, options);
     auto engine = makeEngine(options.engine, vehicle, c.scenario, options.engine_settings);
     RunResult run;
     try {

@@ -57,6 +57,13 @@ struct StudyResult {
   double wall_time_s = 0.0;
 };
 
+/// The static reference of a case (studies/CriterionQuantity.h): every channel at the static
+/// equilibrium on level track of the options' engine, the vehicle and the scenario's freight, on
+/// an engine built without the scenario's track (channels() applies the rail inputs of its time,
+/// and a rail-joint track is not level at t = 0).
+StaticReference levelTrackReference(const Scenario& scenario, const VehicleParameters& vehicle,
+                                    const StudyOptions& options);
+
 /// Called (serialized) after each case with the cases done and the total.
 using StudyProgress = std::function<void(std::size_t done, std::size_t total)>;
 
