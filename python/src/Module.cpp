@@ -33,6 +33,7 @@
 #include "model/VehicleLoader.h"
 #include "scenario/ScenarioBounds.h"
 #include "scenario/ScenarioLoader.h"
+#include "engines/EngineRegistry.h"
 #include "sim/Simulation.h"
 #include "track/TrackSpecLoader.h"
 #include "validation/ParameterSpace.h"

@@ -59,6 +59,9 @@ struct RunControl {
   bool end_on_whole_cycles = false;
   /// Start from this state instead of the static equilibrium (sweep --direction).
   std::optional<Eigen::VectorXd> initial_state;
+  /// Channels recorded on the dense samples (RunResult::dense) besides summaryChannels(),
+  /// e.g. what the criteria of src/studies evaluate; each must be one of the engine's.
+  std::vector<std::string> extra_dense_channels;
 };
 
 /// The RunControl of a scenario on a vehicle: its excitation period (rail joints: rail
@@ -77,7 +80,8 @@ struct SteadyStateResult {
 
 struct RunResult {
   TimeSeries series;                   // the channels at the scenario's output interval
-  /// The summary's channels (summaryChannels()) at the integrator's own samples: the start,
+  /// The summary's channels (summaryChannels(), then RunControl::extra_dense_channels) at
+  /// the integrator's own samples: the start,
   /// then every accepted step's midpoint (dense output) and end; independent of the
   /// output interval. The summary is computed from these.
   TimeSeries dense;
@@ -105,7 +109,3 @@ RunResult simulate(Engine& engine, const Scenario& scenario, const IntegratorOpt
 
 }  // namespace railcar
 
-// makeEngine(), engineNames(), defaultRelativeTolerance() and defaultIntegratorOptions() are
-// declared in the engine table above sim/ (issue 13); included here only so that callers from
-// before the table still compile. New code includes engines/EngineRegistry.h itself.
-#include "engines/EngineRegistry.h"

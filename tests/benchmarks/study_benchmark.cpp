@@ -19,6 +19,7 @@
 #include "analysis/Sweep.h"
 #include "model/VehicleLoader.h"
 #include "scenario/ScenarioLoader.h"
+#include "engines/EngineRegistry.h"
 #include "sim/Simulation.h"
 
 namespace {
