@@ -13,7 +13,8 @@ enum : int {
   kSbFrontLeft, kSbFrontRight, kSbRearLeft, kSbRearRight,
   kLatFrontFwd, kLatFrontAft, kLatRearFwd, kLatRearAft,
   kGibFrontLeft, kGibFrontRight, kGibRearLeft, kGibRearRight,
-  kWheel0, kBottomFrontLeft = kWheel0 + 8, kBottomFrontRight, kBottomRearLeft, kBottomRearRight, kEnd
+  kWheel0, kBottomFrontLeft = kWheel0 + 8, kBottomFrontRight, kBottomRearLeft, kBottomRearRight,
+  kTrackLat0, kEnd = kTrackLat0 + 8
 };
 static_assert(kEnd == kChannelElements);
 }  // namespace
@@ -26,7 +27,9 @@ const std::array<const char*, kChannelElements>& channelElementNames() {
       "gib_front_left", "gib_front_right", "gib_rear_left", "gib_rear_right",
       "track_front_lead_left", "track_front_lead_right", "track_front_trail_left", "track_front_trail_right",
       "track_rear_lead_left", "track_rear_lead_right", "track_rear_trail_left", "track_rear_trail_right",
-      "bottom_front_left", "bottom_front_right", "bottom_rear_left", "bottom_rear_right"};
+      "bottom_front_left", "bottom_front_right", "bottom_rear_left", "bottom_rear_right",
+      "tracklat_front_lead_left", "tracklat_front_lead_right", "tracklat_front_trail_left", "tracklat_front_trail_right",
+      "tracklat_rear_lead_left", "tracklat_rear_lead_right", "tracklat_rear_trail_left", "tracklat_rear_trail_right"};
   return names;
 }
 
@@ -74,6 +77,8 @@ void assembleChannels(const ChannelInputs& in, std::vector<double>& out) {
   out.push_back(in.potential_energy_in_lb);
   out.push_back(in.dissipated_energy_in_lb);
   out.push_back(in.input_work_in_lb);
+  // lateral track springs: the force on the truck along +x is -F (as the wheel loads above)
+  for (int k = 0; k < 8; ++k) out.push_back(-F(kTrackLat0 + k));
   if (out.size() != names.size())
     throw Error("channels: assembled " + std::to_string(out.size()) + " values for " +
                 std::to_string(names.size()) + " channels");

@@ -20,8 +20,8 @@ struct ElementState {
 
 /// The elements the standard channels read, in the order of ChannelInputs::elements: center
 /// plates, side bearings, lateral suspension (the closed form's lumped pair per side frame),
-/// gibs, wheels, bottoming; the closed-form element names (docs/model.md).
-inline constexpr int kChannelElements = 28;
+/// gibs, wheels, bottoming, lateral track springs; the closed-form element names (docs/model.md).
+inline constexpr int kChannelElements = 36;
 const std::array<const char*, kChannelElements>& channelElementNames();
 
 struct ChannelInputs {

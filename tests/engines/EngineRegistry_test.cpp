@@ -75,9 +75,9 @@ TEST(EngineRegistry, TheRigidOnlyEngineRefusesAFlexibleCarBody) {
   }
 }
 
-/// The layering the table exists for: no file of src/sim/ includes an engine's folder.
+/// The layering the table exists for: no file of src/sim/ includes an engine's folder, the table or a higher layer.
 TEST(EngineRegistry, SimNamesNoEngine) {
-  const std::regex engine_include(R"(#include\s+"(closedform|simbody)/)");
+  const std::regex engine_include(R"(#include\s+"(closedform|simbody|engines|analysis|studies|app)/)");
   int files = 0;
   for (const auto& entry : std::filesystem::directory_iterator(RAILCAR_SOURCE_DIR "/src/sim")) {
     std::ifstream in(entry.path());
