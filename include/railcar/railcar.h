@@ -4,10 +4,12 @@
 //   railcar/Engines.h   the engine table, engines by name
 //   railcar/Run.h       a run with options; its result and summary
 //   railcar/Analyses.h  static, modes, compare, audit, sweep
+//   railcar/Regimes.h   the service-worthiness study of a regime suite
 // Link the CMake target railcar::railcar (find_package(railcar)).
 #include "railcar/Analyses.h"
 #include "railcar/Engines.h"
 #include "railcar/Model.h"
+#include "railcar/Regimes.h"
 #include "railcar/Run.h"
 
 namespace railcar {

@@ -17,6 +17,7 @@
 #include "output/CsvWriter.h"
 #include "scenario/ScenarioLoader.h"
 #include "studies/RegimeReport.h"
+#include "railcar/Regimes.h"
 #include "studies/RegimeStudy.h"
 
 namespace railcar::app {
@@ -98,20 +99,14 @@ int compareCommand(const RegimesOptions& o) {
 int studyCommand(const RegimesOptions& o) {
   const studies::Suite suite = studies::loadSuite(resolveSuitePath(o.suite));
   const VehicleParameters vehicle = loadVehicleOptions(o.model);
-  studies::StudyOptions so;
-  so.engine = o.model.engine;
-  so.engine_settings = engineSettings(o.model);
-  so.integrator = defaultIntegratorOptions(o.model.engine);
-  if (o.rtol) {
-    so.integrator->relative_tolerance = *o.rtol;
-    so.integrator->absolute_tolerance = *o.rtol * 1e-2;
-  }
-  so.jobs = o.jobs;
+  RunOptions ro;
+  ro.engine = o.model.engine;
+  ro.relative_tolerance = o.rtol;
   // the destination is checked before the runs (a folder of other files is refused)
   ResultFolder folder(o.out, regimesFolderEntries());
   ProgressBar bar(o.quiet || o.json);
   const auto start = std::chrono::steady_clock::now();
-  const studies::StudyResult r = studies::runStudy(suite, vehicle, so, [&](std::size_t done, std::size_t total) {
+  const studies::StudyResult r = runRegimes(suite, vehicle, ro, engineSettings(o.model), o.jobs, [&](std::size_t done, std::size_t total) {
     if (!bar.enabled()) return;
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const double left = elapsed / static_cast<double>(done) * static_cast<double>(total - done);
@@ -158,7 +153,7 @@ CLI::App* addRegimesCommand(CLI::App& app, RegimesOptions& o) {
       "DIR/report.md (docs/regimes.md). Exit 0: all pass, 1: a criterion fails, 2: error");
   cmd->add_option("--suite", o.suite, "suite file or a name in models/suites (tangent-track)")->required();
   addModelOptions(cmd, o.model, ModelOptionSet{false, false, true, false});
-  cmd->add_option("--rtol", o.rtol, "dopri5 relative tolerance (default: the engine's, docs/performance.md)")
+  cmd->add_option("--rtol", o.rtol, "dopri5 relative tolerance (absolute = rtol/100); default: " + defaultToleranceList() + " (docs/performance.md)")
       ->check(checkedNumber(option_bounds::kRtol));
   cmd->add_option("--jobs", o.jobs, "worker threads (default: all cores); results do not depend on it")
       ->check(CLI::Range(1, 256));

@@ -20,6 +20,11 @@ int main() {
     // Simbody inside the library (its headers need -UNDEBUG there, not here)
     const railcar::StaticState s = railcar::staticState(model, "simbody");
     std::printf("simbody static carbody_vertical_in %.4f\n", s.channel("carbody_vertical_in"));
+    // the regime suite of `railcar regimes` from the installed models (railcar/Regimes.h)
+    const railcar::studies::Suite suite =
+        railcar::studies::loadSuite(railcar::modelsDirectory() + "/suites/tangent-track.yaml");
+    std::printf("suite %s regimes %zu not_modeled %zu\n", suite.name.c_str(), suite.regimes.size(),
+                suite.not_modeled.size());
     // an unknown override key is an error naming the key
     try {
       railcar::loadVehicleFile("", {{"carbody.weight_lbs", "1"}});

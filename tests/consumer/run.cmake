@@ -37,7 +37,7 @@ run_step("run the consumer" ${CMAKE_COMMAND} -E env RAILCAR_MODELS_DIR=${prefix}
   ${WORK_DIR}/consumer/consumer)
 message(STATUS "consumer:\n${step_output}")
 foreach(expected "engines closedform, simbody" "samples 41 " "simbody static carbody_vertical_in"
-                 "bad key: carbody.weight_lbs")
+                 "bad key: carbody.weight_lbs" "suite tangent-track regimes 5 ")
   string(FIND "${step_output}" "${expected}" at)
   if(at EQUAL -1)
     message(FATAL_ERROR "the consumer's output lacks '${expected}'")
