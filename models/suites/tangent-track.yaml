@@ -1,7 +1,8 @@
 # The tangent-track service-worthiness suite (docs/regimes.md): the dynamic regimes of AAR M-1001
 # Ch. XI that the 27-DOF model can represent, plus the 49 CFR 213.63 harmonics case, judged
 # against models/criteria/service_worthiness.yaml (public literature: VERIFY AGAINST THE CURRENT
-# STANDARD BEFORE CERTIFICATION USE). About 1200 simulated seconds (91 cases).
+# STANDARD BEFORE CERTIFICATION USE). 87 cases (21 + 21 + 13 + 21 + 11 speeds), about 1100 simulated
+# seconds (docs/regimes.md).
 schema: railcar-suite-1
 name: tangent-track
 description: "twist and roll, pitch and bounce, yaw and sway, single bump, 213.63 harmonics"
