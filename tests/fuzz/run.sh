@@ -27,7 +27,7 @@ for target in vehicle scenario csv track geometry testspec; do
   rm -rf "$work" && mkdir -p "$work"
   cp "$root/tests/corpus/$target/"* "$work/"
   # the regression inputs first, each once, then the bounded exploration
-  if ! "$build/fuzz_$target" -runs=0 "$work" >"$build/$target.log" 2>&1; then
+  if ! "$build/fuzz_$target" -runs=0 -artifact_prefix="$build/findings/$target-" "$work" >"$build/$target.log" 2>&1; then
     echo "fuzz: $target: a corpus input fails (see $build/$target.log)"; status=1; continue
   fi
   if [ -n "$seconds" ]; then budget=(-max_total_time="$seconds"); else budget=(-runs="$runs" -seed=1); fi
