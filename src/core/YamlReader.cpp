@@ -7,17 +7,31 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <array>
 #include <charconv>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <set>
 #include <sstream>
+#include <string_view>
 #include <vector>
 
 #include "core/NumberText.h"
+
+#if defined(__SANITIZE_ADDRESS__)
+#define RAILCAR_ADDRESS_SANITIZER 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define RAILCAR_ADDRESS_SANITIZER 1
+#endif
+#endif
+#ifndef RAILCAR_ADDRESS_SANITIZER
+#define RAILCAR_ADDRESS_SANITIZER 0
+#endif
 
 namespace railcar::yaml {
 
@@ -105,40 +119,67 @@ std::pair<std::size_t, std::size_t> strayComma(const std::string& text) {
 /// malformed inputs with a ',' (strayComma() catches the common forms with a line and column;
 /// the fuzzer keeps finding others: `"x""["!,`, NUL bytes before a ','). The parse is tried
 /// first in a child process (fork) with a 1 GiB address-space limit and a 5 s limit; the
-/// loader then parses for real only text that is known to finish. Only text holding a ','
-/// outside comments is tried so (the loop needs one); the rest parses directly.
+/// loader then parses for real only text that is known to finish. Only text that may hold a ','
+/// outside comments is tried so (mayHoldCommaOutsideComments); the rest parses directly.
 bool parserFinishes(const std::string& text) {
   const pid_t pid = fork();
   if (pid < 0) return true;   // no child to try it in: parse directly, as before
   if (pid == 0) {
+#if !RAILCAR_ADDRESS_SANITIZER
+    // Not under AddressSanitizer: its shadow memory already maps terabytes, so any limit on the
+    // address space makes every allocation in the child fail and every ','-file look endless
+    // (the fuzz build refused them all, and wrote libFuzzer crash files); the time limit remains.
     const rlimit limit{1ul << 30, 1ul << 30};
     setrlimit(RLIMIT_AS, &limit);
+#endif
     try {
       (void)YAML::LoadAll(text);
     } catch (...) {
     }
     _exit(0);
   }
-  for (int waited_ms = 0; waited_ms < 5000; ++waited_ms) {
+  // A wall-clock deadline, not a count of 1-ms sleeps: on a loaded machine each sleep lasts longer
+  // and 5000 of them took over 12 s (the fuzzers' 10-s timeout fired on the guard itself).
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (std::chrono::steady_clock::now() < deadline) {
     int status = 0;
     const pid_t r = waitpid(pid, &status, WNOHANG);
     if (r == pid) return WIFEXITED(status) && WEXITSTATUS(status) == 0;
-    if (r < 0) return true;
+    if (r < 0 && errno != EINTR) return true;   // no child to wait for (SIGCHLD ignored): as before
     const timespec one_ms{0, 1000000};
     nanosleep(&one_ms, nullptr);
   }
   kill(pid, SIGKILL);
   int status = 0;
-  waitpid(pid, &status, 0);
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }   // reaped even when a signal (libFuzzer's alarm) interrupts the wait: no zombie left
   return false;
 }
 
-bool hasCommaOutsideComments(const std::string& text) {
-  bool comment = false;
-  for (char c : text) {
-    if (c == '\n') comment = false;
-    else if (c == '#') comment = true;
-    else if (c == ',' && !comment) return true;
+/// Whether `text` may hold a ',' where yaml-cpp's scanner sees one outside a comment (the loop
+/// needs one). Conservative: a '#' starts a comment only at a line's start or after a blank, as
+/// in YAML, and only while no quoted scalar may be open; once a line's text before its comment
+/// holds an odd number of quotes of either kind, a quoted scalar may span lines (yaml-cpp reads a
+/// '#' inside one as text: fuzz_vehicle found that form of the loop), and every later ',' counts.
+bool mayHoldCommaOutsideComments(const std::string& text) {
+  bool quote_may_be_open = false;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    const std::string_view line(text.data() + start, end - start);
+    std::size_t comment = line.size();
+    for (std::size_t i = 0; i < line.size(); ++i)
+      if (line[i] == '#' && (i == 0 || line[i - 1] == ' ' || line[i - 1] == '\t')) {
+        comment = i;
+        break;
+      }
+    const std::string_view code = line.substr(0, comment);
+    if (code.find(',') != std::string_view::npos) return true;
+    if (std::count(code.begin(), code.end(), '"') % 2 != 0 || std::count(code.begin(), code.end(), '\'') % 2 != 0)
+      quote_may_be_open = true;
+    if (quote_may_be_open && line.find(',') != std::string_view::npos) return true;
+    start = end + 1;
   }
   return false;
 }
@@ -160,7 +201,7 @@ YAML::Node loadYamlFile(const std::string& path) {
                      "YAML syntax error: unexpected ',' outside a flow collection ([...] or {...})");
   if (text.find('\0') != std::string::npos)
     throw InputError(path, "file", "holds a NUL byte: not a YAML text file");
-  if (hasCommaOutsideComments(text) && !parserFinishes(text))
+  if (mayHoldCommaOutsideComments(text) && !parserFinishes(text))
     throw InputError(path, "file",
                      "YAML syntax error: the YAML parser (yaml-cpp 0.7) does not finish on this file, a known "
                      "loop on a misplaced ',' outside a flow collection ([...] or {...}); check the file's syntax");

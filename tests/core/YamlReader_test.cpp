@@ -4,6 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+
+#include "TestPaths.h"
+#include "core/Error.h"
 
 namespace railcar::yaml {
 namespace {
@@ -60,6 +64,20 @@ TEST(YamlReader, Expectations) {
   EXPECT_EQ(formatNumber(-3.0), "-3");
   EXPECT_EQ(formatNumber(0.005), "0.005");
   EXPECT_EQ(formatNumber(331.2), "331.2");
+}
+
+// A ',' after a '#' that is not a comment (it is inside a multi-line quoted scalar) still makes
+// yaml-cpp 0.7 loop; found by fuzz_vehicle once the guard ran under ASan. The guard must catch it.
+TEST(YamlReader, CommaAfterQuotedHashIsGuarded) {
+  const std::string path = std::string(RAILCAR_SOURCE_DIR) + "/tests/corpus/vehicle/hang-quoted-comment.yaml";
+  try {
+    (void)loadYamlFile(path);
+    FAIL() << "expected an error";
+  } catch (const std::exception& e) {
+    EXPECT_EQ(std::string(e.what()),
+              path + ": file: YAML syntax error: the YAML parser (yaml-cpp 0.7) does not finish on this file, a "
+                     "known loop on a misplaced ',' outside a flow collection ([...] or {...}); check the file's syntax");
+  }
 }
 
 }  // namespace
