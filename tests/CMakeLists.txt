@@ -27,6 +27,10 @@ find_package(Python3 COMPONENTS Interpreter)
 add_test(NAME closedform_generated_code_is_up_to_date
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/derive_closedform.py --check
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# ... and the compiled engine's generated kinematics (tools/derive_compiled.py, docs/compiled.md).
+add_test(NAME compiled_generated_code_is_up_to_date
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/derive_compiled.py --check
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 # The plotting tool (tools/plot.py, docs/plots.md) with Debian's python3-matplotlib: its error
 # paths and sweep/spectrum/compare figures on synthetic data, then a 0.5 s bounce run plotted by

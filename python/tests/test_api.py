@@ -183,7 +183,7 @@ def test_bad_scenario_values_name_the_key(car):
 
 def test_bad_run_options_name_the_key(car):
     s = railcar.load_scenario("rocking", car, duration_s=0.1)
-    with pytest.raises(railcar.Error, match="engine: expected one of closedform, simbody, got 'adams'"):
+    with pytest.raises(railcar.Error, match="engine: expected one of closedform, simbody, compiled, got 'adams'"):
         railcar.run(car, s, engine="adams")
     with pytest.raises(railcar.Error, match="rtoll: not an option"):
         railcar.run(car, s, engine="closedform", rtoll=1e-6)

@@ -6,5 +6,6 @@ namespace railcar::engines {
 
 EngineInfo closedformEntry();   // ClosedFormEntry.cpp
 EngineInfo simbodyEntry();      // SimbodyEntry.cpp
+EngineInfo compiledEntry();     // CompiledEntry.cpp
 
 }  // namespace railcar::engines

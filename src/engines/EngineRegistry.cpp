@@ -11,7 +11,8 @@ namespace railcar {
 
 const std::vector<EngineInfo>& engineRegistry() {
   // the explicit table of every engine (a new engine adds its entry here)
-  static const std::vector<EngineInfo> table = {engines::closedformEntry(), engines::simbodyEntry()};
+  static const std::vector<EngineInfo> table = {engines::closedformEntry(), engines::simbodyEntry(),
+                                                engines::compiledEntry()};
   return table;
 }
 

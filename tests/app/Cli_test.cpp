@@ -99,7 +99,7 @@ TEST(Cli, CompareWritesTheContractKeysForBothEngines) {
     EXPECT_TRUE(std::filesystem::exists(out + "/" + engine + "/timeseries.csv")) << engine;
   const Result bad = run("compare --engines closedform,nosuch --quiet");
   EXPECT_NE(bad.exit_code, 0);
-  EXPECT_EQ(bad.err, "railcar: error: --engines: expected distinct engines from closedform, simbody, separated by commas; got 'closedform,nosuch'\n");
+  EXPECT_EQ(bad.err, "railcar: error: --engines: expected distinct engines from closedform, simbody, compiled, separated by commas; got 'closedform,nosuch'\n");
 }
 
 TEST(Cli, EveryCommandHasHelp) {

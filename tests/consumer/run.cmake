@@ -36,7 +36,7 @@ run_step("build the consumer" ${CMAKE_COMMAND} --build ${WORK_DIR}/consumer)
 run_step("run the consumer" ${CMAKE_COMMAND} -E env RAILCAR_MODELS_DIR=${prefix}/share/railcar/models
   ${WORK_DIR}/consumer/consumer)
 message(STATUS "consumer:\n${step_output}")
-foreach(expected "engines closedform, simbody" "samples 41 " "simbody static carbody_vertical_in"
+foreach(expected "engines closedform, simbody, compiled" "samples 41 " "simbody static carbody_vertical_in"
                  "bad key: carbody.weight_lbs" "suite tangent-track regimes 5 ")
   string(FIND "${step_output}" "${expected}" at)
   if(at EQUAL -1)

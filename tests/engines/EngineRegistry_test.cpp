@@ -18,9 +18,9 @@ namespace railcar {
 namespace {
 
 TEST(EngineRegistry, NamesInTableOrder) {
-  EXPECT_EQ(engineNames(), (std::vector<std::string>{"closedform", "simbody"}));
-  EXPECT_EQ(engineNameList(), "closedform, simbody");
-  EXPECT_EQ(defaultToleranceList(), "1e-07 for closedform, 1e-05 for simbody");
+  EXPECT_EQ(engineNames(), (std::vector<std::string>{"closedform", "simbody", "compiled"}));
+  EXPECT_EQ(engineNameList(), "closedform, simbody, compiled");
+  EXPECT_EQ(defaultToleranceList(), "1e-07 for closedform, 1e-05 for simbody, 1e-05 for compiled");
 }
 
 TEST(EngineRegistry, EveryEntryBuildsAnEngineThatAnswersToItsName) {
@@ -54,7 +54,7 @@ TEST(EngineRegistry, UnknownNamesAreErrorsListingTheTable) {
     defaultRelativeTolerance("simbdy");
     FAIL();
   } catch (const Error& e) {
-    EXPECT_STREQ(e.what(), "--engine: unknown engine 'simbdy' (expected: closedform, simbody)");
+    EXPECT_STREQ(e.what(), "--engine: unknown engine 'simbdy' (expected: closedform, simbody, compiled)");
   }
   EXPECT_EQ(engineOption("closedform_variant").values, (std::vector<std::string>{"paper", "corrected"}));
   try {

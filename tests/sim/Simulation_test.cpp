@@ -97,7 +97,7 @@ TEST(Simulation, UnknownEngineIsAnError) {
     makeEngine("bogus", s.vehicle, s.scenario);
     FAIL();
   } catch (const Error& e) {
-    EXPECT_STREQ(e.what(), "--engine: unknown engine 'bogus' (expected: closedform, simbody)");
+    EXPECT_STREQ(e.what(), "--engine: unknown engine 'bogus' (expected: closedform, simbody, compiled)");
   }
 }
 

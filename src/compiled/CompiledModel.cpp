@@ -1,0 +1,621 @@
+#include "compiled/CompiledModel.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+
+#include "core/Error.h"
+#include "core/Units.h"
+#include "model/EquilibriumHints.h"
+#include "model/SwitchingElements.h"
+#include "model/WedgeDamping.h"
+#include "output/Channels.h"
+#include "scenario/FreightElements.h"
+#include "sim/ForceGroups.h"
+#include "solver/StaticEquilibrium.h"
+
+namespace railcar::compiled {
+
+namespace {
+
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+using Vec = Eigen::Matrix<double, kN, 1>;
+
+enum BodyIndex : int { Car = 0, BolsterFront, BolsterRear, TruckFront, TruckRear, Freight };
+enum Q : int {
+  X1 = 0, Y1, Z1, PSI1, PHI1, ALPHA1, Z2, PSI2, PHI2, ALPHA2, Z3, PSI3, PHI3, ALPHA3,
+  X4, Z4, PSI4, PHI4, ALPHA4, X5, Z5, PSI5, PHI5, ALPHA5, X6, Y6, Z6
+};
+constexpr int kCoupled = 14;   // the car body and the bolsters share one mass block (q1..q14)
+constexpr int kInputCoupler = 16;
+
+/// Paper vector (x left, y forward, z up) -> Simbody's ground frame (src/simbody/Frames.h).
+Vector3d fromPaper(double x, double y, double z) { return Vector3d(-x, y, z); }
+const Vector3d kUp(0, 0, 1);
+const Vector3d kPaperLateral(-1, 0, 0);
+
+/// Body-fixed X-Y-Z angles of R (Simbody's Rotation::convertRotationToBodyFixedXYZ).
+Vector3d bodyFixedXYZ(const Matrix3d& R) {
+  const double ty = std::atan2(R(0, 2), std::sqrt(R(0, 0) * R(0, 0) + R(0, 1) * R(0, 1)));
+  const double tx = std::atan2(-R(1, 2), R(2, 2));
+  const double tz = std::atan2(-R(0, 1), R(0, 0));
+  return Vector3d(tx, ty, tz);
+}
+
+/// thetadot = N(theta) w for body-fixed X-Y-Z angles, w in the parent frame
+/// (Simbody's Rotation::calcNForBodyXYZInParentFrame).
+Matrix3d nForBodyXYZInParent(const Vector3d& th) {
+  const double s0 = std::sin(th[0]), c0 = std::cos(th[0]), s1 = std::sin(th[1]), c1 = std::cos(th[1]);
+  // w = [ex, Rx(t0) ey, Rx(t0) Ry(t1) ez] thetadot
+  Matrix3d Ninv;
+  Ninv << 1, 0, s1, 0, c0, -s0 * c1, 0, s0, c0 * c1;
+  return Ninv.inverse();
+}
+
+}  // namespace
+
+CompiledModel::CompiledModel(const VehicleParameters& v, const Scenario& scenario, DampingModel damping)
+    : track_(scenario, v), channel_names_(channels::standardNames()) {
+  if (v.carbody.model != CarBodyModel::Rigid)
+    throw InputError(v.source_file, "carbody.model",
+                     std::string("the compiled engine models the rigid car body only, got ") +
+                         carBodyModelName(v.carbody.model) + " (use --engine simbody, or --carbody rigid)");
+  if (damping == DampingModel::FrictionWedge)
+    throw InputError(v.source_file, "damping.model",
+                     "the compiled engine takes viscous or coulomb damping; the stick-slip friction_wedge "
+                     "needs --engine simbody");
+  build(v, scenario, damping);
+  freight_channels_ = !scenario.freight_elements.empty();
+  for (const std::string& c : freightElementChannelNames(scenario)) channel_names_.push_back(c);
+}
+
+int CompiledModel::addElement(const std::string& name) {
+  element_names_.push_back(name);
+  element_on_.push_back(1);
+  return static_cast<int>(element_names_.size()) - 1;
+}
+
+Deflection& CompiledModel::addRow(int element, const std::string& name, const PointPair& pair) {
+  RAILCAR_CHECK(static_cast<int>(rows_.size()) < kMaxRows, "compiled", "too many deflections");
+  Deflection d;
+  d.name = name;
+  d.element = element;
+  d.pair = pair;
+  rows_.push_back(d);
+  return rows_.back();
+}
+
+void CompiledModel::build(const VehicleParameters& v, const Scenario& scenario, DampingModel damping) {
+  gravity_in_per_s2_ = v.gravity_in_per_s2;
+  RAILCAR_CHECK(v.gravity_in_per_s2 > 0.0, "compiled", "gravity_in_per_s2 must be > 0");
+  veps_ = v.damping.coulomb_regularization_velocity_in_per_s;
+  const std::vector<FreightElement> freight = freightElements(v, scenario);
+  if (freight.size() != 1)
+    throw Error("compiled: the scenario lists " + std::to_string(freight.size()) +
+                " freight elements; the compiled engine takes the paper's one (use --engine simbody)");
+  const FreightElement& f0 = freight.front();
+
+  // ---- geometry (SimbodyModel::build, docs/simbody.md "Bodies and mobilizers")
+  const double r1 = v.carbody.cg_above_centerplate_in, r2 = v.bolster.centerplate_above_cg_in;
+  const double r4 = v.truck.spring_seat_above_cg_in, R = v.truck.cg_above_rail_in;
+  const double d1 = v.centerplateFromCg_in();
+  const double hc = v.carbody.cg_above_rail_in;
+  const double bolster_cg_z = hc - r1 - r2;
+  RAILCAR_CHECK(bolster_cg_z > R, "compiled",
+                "the bolster CG (car-body CG height - r1 - r2) must lie above the truck CG");
+  geometry_ = {hc, r1, r2, r2, d1, R, f0.location.lateral_in, f0.location.longitudinal_in, f0.location.vertical_in};
+  travel_to_solid_in_ = v.suspension.travel_to_solid_in;
+  double freight_weight_lb = f0.weight_lb;
+  const double gap = v.side_bearing.static_clearance_in +
+                     (v.carbody.weight_lb + freight_weight_lb) / (4.0 * v.centerplate.stiffness_lb_per_in);
+
+  // ---- bodies: inertias about the Simbody axes X (lateral: pitch), Y (roll), Z (yaw)
+  bodies_[Car] = {v.carbodyMass(),
+                  Vector3d(v.carbody.pitch_inertia_lb_in_s2, v.carbody.roll_inertia_lb_in_s2, v.carbody.yaw_inertia_lb_in_s2),
+                  v.carbody.weight_lb, hc};
+  for (int i = 0; i < 2; ++i) {
+    bodies_[BolsterFront + i] = {v.bolsterMass(),
+                                 Vector3d(v.bolster.pitch_inertia_lb_in_s2, v.bolster.roll_inertia_lb_in_s2,
+                                          v.bolster.yaw_inertia_lb_in_s2),
+                                 v.bolster.weight_lb, bolster_cg_z};
+    bodies_[TruckFront + i] = {v.truckMass(),
+                               Vector3d(v.truck.pitch_inertia_lb_in_s2, v.truck.roll_inertia_lb_in_s2,
+                                        v.truck.yaw_inertia_lb_in_s2),
+                               v.truck.weight_lb, R};
+  }
+  const Vector3d freight_on_carbody = fromPaper(f0.location.lateral_in, f0.location.longitudinal_in, f0.location.vertical_in);
+  bodies_[Freight] = {f0.weight_lb / v.gravity_in_per_s2, Vector3d::Zero(), f0.weight_lb, hc + freight_on_carbody[2]};
+
+  const double XL = v.output_points.end_from_cg_in, XM = v.output_points.roof_above_cg_in,
+               XN = v.output_points.floor_below_cg_in;
+  t5000_points_ = {Vector3d(0, XL, 0), Vector3d(0, -XL, 0), Vector3d(0, XL, XM),
+                   Vector3d(0, -XL, XM), Vector3d(0, XL, -XN), Vector3d(0, -XL, -XN)};
+
+  // ---- wedge damping (C-1, the one shared coefficient formula)
+  const bool coulomb = damping == DampingModel::Coulomb;
+  const auto& dp = v.damping;
+  const double c_vertical = coulomb ? 0.0 : wedgeEquivalentViscous_lb_s_per_in(v, scenario.speed_mph);
+  const double f_vertical = coulomb ? dp.wedge_friction_force_lb : 0.0;
+
+  // ---- elements, in SimbodyModel::build's order and with its names, points and directions
+  auto pair = [](int a, const Vector3d& pa, int b, const Vector3d& pb, int d, const Vector3d& dir) {
+    PointPair p;
+    p.a = a;
+    p.b = b;
+    p.d = d;
+    p.pa = pa;
+    p.pb = pb;
+    p.dir = dir;
+    return p;
+  };
+  const char* const kEnd[2] = {"front", "rear"};
+  const char* const kSide[2] = {"left", "right"};
+  const double kSideSign[2] = {1.0, -1.0};
+  const Vector3d plate_on_bolster(0, 0, r2);
+  for (int i = 0; i < 2; ++i) {
+    const std::string end = kEnd[i];
+    const int bol = BolsterFront + i, tr = TruckFront + i;
+    const Vector3d plate_on_carbody(0, i == 0 ? d1 : -d1, -r1);
+    {   // center plate: two vertical springs at +-e
+      const int el = addElement("cp_" + end);
+      for (int s = 0; s < 2; ++s) {
+        const Vector3d lat = fromPaper(s == 0 ? v.centerplate.radius_in : -v.centerplate.radius_in, 0, 0);
+        Deflection& d = addRow(el, "cp_" + end + "_" + kSide[s],
+                               pair(bol, plate_on_bolster + lat, Car, plate_on_carbody + lat, kGround, kUp));
+        d.k = v.centerplate.stiffness_lb_per_in;
+        d.switching = v.centerplate.contact == ContactLaw::CompressionOnly;
+      }
+    }
+    for (int s = 0; s < 2; ++s) {   // side bearings: clearance GAP
+      const Vector3d lat = fromPaper(kSideSign[s] * v.side_bearing.lateral_offset_in, 0, 0);
+      const std::string nm = "sb_" + end + "_" + kSide[s];
+      Deflection& d = addRow(addElement(nm), nm,
+                             pair(bol, plate_on_bolster + lat, Car, plate_on_carbody + lat, kGround, kUp));
+      d.offset = gap;
+      d.k = v.side_bearing.stiffness_lb_per_in;
+      d.switching = true;
+    }
+    for (int s = 0; s < 2; ++s) {
+      const std::string tag = end + "_" + kSide[s];
+      const Vector3d lat = fromPaper(kSideSign[s] * v.bolster.spring_lateral_offset_in, 0, 0);
+      const Vector3d seat = lat + Vector3d(0, 0, r4);
+      const double d2 = v.bolster.spring_longitudinal_offset_in, d4 = v.truck.spring_longitudinal_offset_in;
+      {   // spring group: two springs along the truck's vertical, bottoming at TL
+        const int el = addElement("springs_" + tag);
+        for (int f = 0; f < 2; ++f) {
+          const double sy = f == 0 ? 1.0 : -1.0;
+          Deflection& d = addRow(el, "susp_" + tag + (f == 0 ? "_fwd" : "_aft"),
+                                 pair(tr, seat + Vector3d(0, sy * d4, 0), bol, lat + Vector3d(0, sy * d2, 0), tr, kUp));
+          d.k = v.suspension.vertical_stiffness_lb_per_in;
+        }
+        Deflection& b = addRow(el, "bottom_" + tag, pair(tr, seat, bol, lat, tr, kUp));
+        b.offset = v.suspension.travel_to_solid_in;
+        b.k = v.suspension.bottoming_stiffness_lb_per_in;
+        b.switching = true;
+      }
+      for (int f = 0; f < 2; ++f) {
+        const char* fa = f == 0 ? "fwd" : "aft";
+        const double sy = f == 0 ? 1.0 : -1.0;
+        const Vector3d on_bolster = lat + Vector3d(0, sy * d2, 0);
+        const Vector3d on_truck = lat + Vector3d(0, sy * d4, r4);
+        const std::string wv = "wedge_" + tag + "_" + fa;
+        Deflection& w = addRow(addElement(wv), wv, pair(tr, on_truck, bol, on_bolster, tr, kUp));
+        w.c = c_vertical;
+        w.f0 = f_vertical;
+        const std::string ls = "lat_" + tag + "_" + fa;
+        Deflection& l = addRow(addElement(ls), ls, pair(tr, on_truck, bol, on_bolster, kGround, kPaperLateral));
+        l.k = v.suspension.lateral_stiffness_lb_per_in;
+        const std::string wl = "wedge_lat_" + tag + "_" + fa;
+        Deflection& x = addRow(addElement(wl), wl, pair(tr, on_truck, bol, on_bolster, kGround, kPaperLateral));
+        x.c = dp.lateral_to_vertical_ratio * c_vertical;
+        x.f0 = dp.lateral_to_vertical_ratio * f_vertical;
+      }
+      {   // gib: bolster pin against the truck CG along the track's lateral axis
+        const std::string nm = "gib_" + tag;
+        const PointPair p = s == 0 ? pair(bol, plate_on_bolster, tr, Vector3d::Zero(), kGround, kPaperLateral)
+                                   : pair(tr, Vector3d::Zero(), bol, plate_on_bolster, kGround, kPaperLateral);
+        Deflection& d = addRow(addElement(nm), nm, p);
+        d.offset = v.suspension.gib_clearance_in;
+        d.k = v.suspension.gib_stiffness_lb_per_in;
+        d.switching = true;
+      }
+    }
+    for (int a = 0; a < 2; ++a) {   // yaw, pitch springs: relative X-Y-Z angles of the bolster in the truck
+      const std::string nm = (a == 0 ? "yaw_" : "pitch_") + end;
+      Deflection& d = addRow(addElement(nm), nm, pair(tr, Vector3d::Zero(), bol, Vector3d::Zero(), tr, kUp));
+      d.angular = true;
+      d.angle_axis = a == 0 ? 2 : 0;
+      d.k = a == 0 ? v.suspension.yaw_stiffness_in_lb_per_rad : v.suspension.pitch_stiffness_in_lb_per_rad;
+    }
+    for (int w = 0; w < 4; ++w) {   // wheels: V1..V8 / R9..R16, front lead L, R, front trail L, R, rear ...
+      const bool lead = w < 2;
+      const int s = w % 2;
+      const int input = 4 * i + w;
+      const std::string tag = end + (lead ? "_lead_" : "_trail_") + kSide[s];
+      const Vector3d contact = fromPaper(kSideSign[s] * v.truck.track_spring_lateral_offset_in,
+                                         (lead ? 1.0 : -1.0) * v.axleHalfSpacing_in(), -R);
+      const Vector3d contact_free = Vector3d(0, i == 0 ? d1 : -d1, R) + contact;
+      Deflection& dv = addRow(addElement("track_" + tag), "track_" + tag,
+                              pair(kGround, contact_free, tr, contact, kGround, kUp));
+      dv.k = v.track.vertical_stiffness_lb_per_in;
+      dv.switching = v.track.wheel_contact == ContactLaw::CompressionOnly;
+      dv.input = input;
+      Deflection& dl = addRow(addElement("tracklat_" + tag), "tracklat_" + tag,
+                              pair(kGround, contact_free, tr, contact, kGround, kPaperLateral));
+      dl.k = v.track.lateral_stiffness_lb_per_in;
+      dl.input = 8 + input;
+      dl.input_sign = s == 0 ? -1.0 : 1.0;
+    }
+  }
+  {   // freight cushion: along the car body's axes (paper lateral, longitudinal, vertical)
+    const int el = addElement("freight");
+    const Vector3d axes[3] = {kPaperLateral, Vector3d::UnitY(), Vector3d::UnitZ()};
+    const char* const axis[3] = {"lateral", "longitudinal", "vertical"};
+    for (int k = 0; k < 3; ++k) {
+      Deflection& d = addRow(el, std::string("freight_") + axis[k],
+                             pair(Car, freight_on_carbody, Freight, Vector3d::Zero(), Car, axes[k]));
+      d.k = f0.stiffness_lb_per_in[k];
+      d.c = f0.damping_lb_s_per_in[k];
+    }
+  }
+  {   // coupler: car CG against a point moving with ys(t), along the track
+    Deflection& d = addRow(addElement("coupler"), "coupler",
+                           pair(kGround, Vector3d(0, 0, hc), Car, Vector3d::Zero(), kGround, Vector3d::UnitY()));
+    d.k = v.coupler.stiffness_lb_per_in;
+    d.c = v.coupler.damping_lb_s_per_in;
+    d.input = kInputCoupler;
+  }
+
+  // ---- the free-length configuration (every q = 0): where each separation is measured from
+  Poses P;
+  const Vec zero = Vec::Zero();
+  poses(zero, zero, P);
+  for (Deflection& d : rows_)
+    if (!d.angular) d.pair.g_free = pairKinematics(d.pair, P).g;
+
+  for (int r = 0; r < static_cast<int>(rows_.size()); ++r)
+    if (switchesAtZeroDeflection(rows_[r].name, v)) witness_rows_.push_back(r);
+  for (int c = 0; c < channels::kChannelElements; ++c) {
+    const std::string name = channels::channelElementNames()[c];
+    ChannelSource& src = channel_rows_[c];
+    // the closed form lumps each lateral spring pair into "lat_END_fwd|aft": sum the two springs
+    if (name.rfind("lat_", 0) == 0 && name.find("_left_") == std::string::npos) {
+      const auto cut = name.rfind('_');
+      src.a = deflectionIndex(name.substr(0, cut) + "_left" + name.substr(cut));
+      src.b = deflectionIndex(name.substr(0, cut) + "_right" + name.substr(cut));
+    } else {
+      src.a = deflectionIndex(name);
+    }
+  }
+}
+
+int CompiledModel::deflectionIndex(const std::string& name) const {
+  for (int r = 0; r < static_cast<int>(rows_.size()); ++r)
+    if (rows_[r].name == name) return r;
+  throw Error("compiled: unknown element '" + name + "'");
+}
+
+// ------------------------------------------------------------------ kinematics
+
+void CompiledModel::poses(const Vec& q, const Vec& qd, Poses& P) const {
+  for (auto& k : P.kin) k = generated::BodyKinematics{};
+  generated::bodyKinematics(q.data(), qd.data(), geometry_, P.kin);
+  for (int b = 0; b < kNB; ++b) {
+    const generated::BodyKinematics& k = P.kin[b];
+    P.p[b] = Vector3d(k.p[0], k.p[1], k.p[2]);
+    P.R[b] = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(k.R);
+    Vector3d v = Vector3d::Zero(), w = Vector3d::Zero();
+    for (int j = 0; j < generated::kBodyNumCoordinates[b]; ++j) {
+      const double u = qd[generated::kBodyCoordinates[b][j]];
+      for (int r = 0; r < 3; ++r) {
+        v[r] += k.Jv[generated::kMaxBodyCoordinates * r + j] * u;
+        w[r] += k.Jw[generated::kMaxBodyCoordinates * r + j] * u;
+      }
+    }
+    P.v[b] = v;
+    P.w[b] = w;
+  }
+}
+
+CompiledModel::PairKinematics CompiledModel::pairKinematics(const PointPair& pp, const Poses& P) const {
+  // src/simbody/forces/PointPair.h: g = d . (pB - pA) - g_free, gdot = d . (vB - vA) + (w_D x d) . r
+  PairKinematics k;
+  Vector3d xA = pp.pa, xB = pp.pb, vA = Vector3d::Zero(), vB = Vector3d::Zero();
+  k.armA.setZero();
+  k.armB.setZero();
+  if (pp.a != kGround) {
+    k.armA = P.R[pp.a] * pp.pa;
+    xA = P.p[pp.a] + k.armA;
+    vA = P.v[pp.a] + P.w[pp.a].cross(k.armA);
+  }
+  if (pp.b != kGround) {
+    k.armB = P.R[pp.b] * pp.pb;
+    xB = P.p[pp.b] + k.armB;
+    vB = P.v[pp.b] + P.w[pp.b].cross(k.armB);
+  }
+  k.r = xB - xA;
+  k.d = pp.d == kGround ? pp.dir : Vector3d(P.R[pp.d] * pp.dir);
+  k.g = k.d.dot(k.r) - pp.g_free;
+  k.gdot = k.d.dot(vB - vA);
+  if (pp.d != kGround) k.gdot += P.w[pp.d].cross(k.d).dot(k.r);
+  return k;
+}
+
+// ------------------------------------------------------------------ dynamics
+
+void CompiledModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
+                             const Eigen::Ref<const Eigen::VectorXd>& qd, Evaluation& ev,
+                             const RailInputs* frozen) const {
+  ++evaluations_;
+  ev.q = q.head<kN>();
+  ev.qd = qd.head<kN>();
+  const RailInputs in = frozen ? *frozen : track_.at(t);
+  Poses P;
+  poses(ev.q, ev.qd, P);
+
+  // spatial forces on the bodies (ground frame; torques about the CGs, which are the body origins)
+  Vector3d f[kNB], tau[kNB];
+  double V = 0.0, P_diss = 0.0, P_in = 0.0;
+  for (int b = 0; b < kNB; ++b) {
+    f[b] = gravity_on_ ? Vector3d(0, 0, -bodies_[b].mass * gravity_in_per_s2_) : Vector3d::Zero();
+    tau[b].setZero();
+    V += bodies_[b].weight_lb * (P.p[b][2] - bodies_[b].cg_z_free_in);
+  }
+  for (int r = 0; r < static_cast<int>(rows_.size()); ++r) {
+    const Deflection& d = rows_[r];
+    const bool on = element_on_[d.element] != 0;
+    double g = 0.0, gdot = 0.0;
+    PairKinematics k;
+    Vector3d n_T = Vector3d::Zero();   // angular springs: dg/dw_rel in the truck frame
+    if (d.angular) {
+      const Matrix3d& R_GT = P.R[d.pair.a];
+      const Vector3d theta = bodyFixedXYZ(R_GT.transpose() * P.R[d.pair.b]);
+      const double sgn = d.angle_axis == 0 ? 1.0 : -1.0;
+      n_T = sgn * nForBodyXYZInParent(theta).row(d.angle_axis).transpose();
+      g = sgn * theta[d.angle_axis];
+      gdot = n_T.dot(R_GT.transpose() * (P.w[d.pair.b] - P.w[d.pair.a]));
+    } else {
+      k = pairKinematics(d.pair, P);
+      g = d.offset + k.g;
+      gdot = k.gdot;
+    }
+    double w = 0.0, wdot = 0.0;   // the input's displacement along d and its rate
+    if (d.input >= 0) {
+      if (d.input < 8) {
+        w = in.v[d.input];
+        wdot = in.v_dot[d.input];
+      } else if (d.input < 16) {
+        w = d.input_sign * in.r[d.input - 8];
+        wdot = d.input_sign * in.r_dot[d.input - 8];
+      } else {
+        w = in.coupler_in;
+        wdot = in.coupler_dot_in_per_s;
+      }
+      if (frozen) wdot = 0.0;
+      g -= w;
+      gdot -= wdot;
+    }
+    ev.g[r] = g;
+    ev.gdot[r] = gdot;
+    ev.g_input_rate[r] = -wdot;
+    ev.engaged[r] = !d.switching || g < 0.0;
+    ev.spring_force[r] = ev.engaged[r] ? d.k * g : 0.0;
+    ev.damper_force[r] = d.c * gdot + (d.f0 != 0.0 ? d.f0 * std::tanh(gdot / veps_) : 0.0);
+    if (!on) continue;   // the audit's force groups switch the element's forces and its reports' sums
+    if (ev.engaged[r]) V += 0.5 * d.k * g * g;
+    const double F = ev.spring_force[r] + ev.damper_force[r];
+    P_diss += ev.damper_force[r] * gdot;
+    P_in += F * ev.g_input_rate[r];
+    if (F == 0.0) continue;
+    if (d.angular) {   // tau_B = -M R_GT n_T on the bolster, the opposite on the truck
+      const Vector3d tB = -F * (P.R[d.pair.a] * n_T);
+      tau[d.pair.b] += tB;
+      tau[d.pair.a] -= tB;
+      continue;
+    }
+    // PointPair::apply: -F d at pB, +F d at pA, the couple -F d x r on D when d turns with D
+    const Vector3d fB = -F * k.d;
+    if (d.pair.b != kGround) {
+      f[d.pair.b] += fB;
+      tau[d.pair.b] += k.armB.cross(fB);
+    }
+    if (d.pair.a != kGround) {
+      f[d.pair.a] -= fB;
+      tau[d.pair.a] -= k.armA.cross(fB);
+    }
+    if (d.pair.d != kGround) tau[d.pair.d] += -F * k.d.cross(k.r);
+  }
+
+  // Newton-Euler projected on the coordinates: M qdd = sum Jv^T (f - m av0) + Jw^T (tau - I aw0 - w x I w)
+  Eigen::Matrix<double, kN, kN> M = Eigen::Matrix<double, kN, kN>::Zero();
+  Vec Q = Vec::Zero();
+  double T = 0.0;
+  constexpr int C = generated::kMaxBodyCoordinates;
+  for (int b = 0; b < kNB; ++b) {
+    const generated::BodyKinematics& kin = P.kin[b];
+    const Body& body = bodies_[b];
+    const int nb = generated::kBodyNumCoordinates[b];
+    const int* idx = generated::kBodyCoordinates[b];
+    const Eigen::Map<const Eigen::Matrix<double, 3, C, Eigen::RowMajor>> Jv(kin.Jv), Jw(kin.Jw);
+    const Matrix3d I = P.R[b] * body.inertia.asDiagonal() * P.R[b].transpose();
+    const Vector3d Iw = I * P.w[b];
+    const Vector3d fv = f[b] - body.mass * Vector3d(kin.av0[0], kin.av0[1], kin.av0[2]);
+    const Vector3d fw = tau[b] - I * Vector3d(kin.aw0[0], kin.aw0[1], kin.aw0[2]) - P.w[b].cross(Iw);
+    T += 0.5 * (body.mass * P.v[b].squaredNorm() + P.w[b].dot(Iw));
+    const Eigen::Matrix<double, 3, C> IJw = I * Jw;
+    for (int i = 0; i < nb; ++i) {
+      Q[idx[i]] += Jv.col(i).dot(fv) + Jw.col(i).dot(fw);
+      for (int j = 0; j <= i; ++j) {
+        const double m = body.mass * Jv.col(i).dot(Jv.col(j)) + Jw.col(i).dot(IJw.col(j));
+        M(idx[i], idx[j]) += m;
+        if (j != i) M(idx[j], idx[i]) += m;
+      }
+    }
+  }
+  // blocks: car body and bolsters (q1..q14), each truck's angles, the rest single masses
+  Eigen::LLT<Eigen::Matrix<double, kCoupled, kCoupled>> llt(M.topLeftCorner<kCoupled, kCoupled>());
+  ev.qdd.head<kCoupled>() = llt.solve(Q.head<kCoupled>());
+  for (int base : {PSI4, PSI5}) {
+    const Eigen::Matrix3d Mt = M.block<3, 3>(base, base);
+    ev.qdd.segment<3>(base) = Mt.llt().solve(Q.segment<3>(base));
+  }
+  for (int i : {X4, Z4, X5, Z5, X6, Y6, Z6}) ev.qdd[i] = Q[i] / M(i, i);
+
+  // the car body's accelerations (channels): a = Jv qdd + Jv' qd, alpha = Jw qdd + Jw' qd
+  {
+    const generated::BodyKinematics& kin = P.kin[Car];
+    Vector3d a(kin.av0[0], kin.av0[1], kin.av0[2]), al(kin.aw0[0], kin.aw0[1], kin.aw0[2]);
+    for (int j = 0; j < generated::kBodyNumCoordinates[Car]; ++j) {
+      const double u = ev.qdd[generated::kBodyCoordinates[Car][j]];
+      for (int r = 0; r < 3; ++r) {
+        a[r] += kin.Jv[C * r + j] * u;
+        al[r] += kin.Jw[C * r + j] * u;
+      }
+    }
+    ev.car_a = a;
+    ev.car_alpha = al;
+    ev.car_w = P.w[Car];
+    ev.car_R = P.R[Car];
+  }
+  ev.kinetic_energy_in_lb = T;
+  ev.potential_energy_in_lb = V;
+  ev.dissipated_power_in_lb_per_s = P_diss;
+  ev.input_power_in_lb_per_s = P_in;
+}
+
+Eigen::Matrix<double, kN, kN> CompiledModel::massMatrix(const Eigen::Ref<const Eigen::VectorXd>& q) const {
+  // M = sum Jv^T m Jv + Jw^T I Jw (as evaluate())
+  Poses P;
+  const Vec qv = q.head<kN>(), zero = Vec::Zero();
+  poses(qv, zero, P);
+  Eigen::Matrix<double, kN, kN> M = Eigen::Matrix<double, kN, kN>::Zero();
+  constexpr int C = generated::kMaxBodyCoordinates;
+  for (int b = 0; b < kNB; ++b) {
+    const Eigen::Map<const Eigen::Matrix<double, 3, C, Eigen::RowMajor>> Jv(P.kin[b].Jv), Jw(P.kin[b].Jw);
+    const Matrix3d I = P.R[b] * bodies_[b].inertia.asDiagonal() * P.R[b].transpose();
+    const int* idx = generated::kBodyCoordinates[b];
+    for (int i = 0; i < generated::kBodyNumCoordinates[b]; ++i)
+      for (int j = 0; j < generated::kBodyNumCoordinates[b]; ++j)
+        M(idx[i], idx[j]) += bodies_[b].mass * Jv.col(i).dot(Jv.col(j)) + Jw.col(i).dot(I * Jw.col(j));
+  }
+  return M;
+}
+
+// ------------------------------------------------------------------ Engine interface
+
+Eigen::VectorXd CompiledModel::stateAtRest(const Eigen::VectorXd& q) const {
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(stateSize());
+  y.head(kN) = q.head(kN);
+  return y;
+}
+
+void CompiledModel::derivative(double t, const Eigen::VectorXd& y, Eigen::VectorXd& ydot) {
+  Evaluation ev;
+  evaluate(t, y.head(kN), y.segment(kN, kN), ev);
+  ydot.resize(stateSize());
+  ydot.head(kN) = ev.qd;
+  ydot.segment(kN, kN) = ev.qdd;
+  ydot[2 * kN] = ev.dissipated_power_in_lb_per_s;
+  ydot[2 * kN + 1] = ev.input_power_in_lb_per_s;
+  if (!ydot.allFinite())
+    throw Error("compiled: the state derivative is not finite at t = " + std::to_string(t) +
+                " s (the run diverged)");
+}
+
+Eigen::VectorXd CompiledModel::accelerationsAt(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                               const RailInputs& frozen) {
+  Evaluation ev;
+  evaluate(0.0, q, qd, ev, &frozen);
+  return ev.qdd;
+}
+
+Eigen::VectorXd CompiledModel::staticEquilibrium(const RailInputs& inputs) {
+  // the generalized forces at rest with the inputs frozen, M qdd (no velocity terms at rest)
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(kN);
+  Evaluation ev;
+  auto residual = [&](const Eigen::VectorXd& q) {
+    evaluate(0.0, q, zero, ev, &inputs);
+    return Eigen::VectorXd(massMatrix(q) * ev.qdd);
+  };
+  return solver::solveStaticEquilibrium(residual, kN, 1e-9 * bodies_[Car].weight_lb, "compiled", coordinateNames(),
+                                        likelyParametersFor);
+}
+
+void CompiledModel::witnesses(double t, const Eigen::VectorXd& y, Eigen::VectorXd& w) {
+  Evaluation ev;
+  evaluate(t, y.head(kN), y.segment(kN, kN), ev);
+  w.resize(numWitnesses());
+  for (int i = 0; i < numWitnesses(); ++i) w[i] = ev.g[witness_rows_[i]];
+}
+
+void CompiledModel::setForceGroupEnabled(const std::string& name, bool enabled) {
+  const ForceGroup group = parseForceGroup(name);   // throws for an unknown name
+  // element name prefixes of each group (sim/ForceGroups.h), as the Simbody engine's elements
+  std::vector<std::string> prefixes;
+#pragma GCC diagnostic push
+#pragma GCC diagnostic error "-Wswitch"   // every group has its elements here
+  switch (group) {
+    case ForceGroup::Gravity:
+      gravity_on_ = enabled;
+      return;
+    case ForceGroup::CenterPlates: prefixes = {"cp_"}; break;
+    case ForceGroup::SideBearings: prefixes = {"sb_"}; break;
+    case ForceGroup::SpringGroups: prefixes = {"springs_"}; break;
+    case ForceGroup::Wedges: prefixes = {"wedge_"}; break;
+    case ForceGroup::LateralSprings: prefixes = {"lat_"}; break;
+    case ForceGroup::Gibs: prefixes = {"gib_"}; break;
+    case ForceGroup::TrackVertical: prefixes = {"track_"}; break;
+    case ForceGroup::TrackLateral: prefixes = {"tracklat_"}; break;
+    case ForceGroup::YawPitchSprings: prefixes = {"yaw_", "pitch_"}; break;
+    case ForceGroup::FreightCushion: prefixes = {"freight"}; break;
+    case ForceGroup::Coupler: prefixes = {"coupler"}; break;
+  }
+#pragma GCC diagnostic pop
+  int matched = 0;
+  for (std::size_t e = 0; e < element_names_.size(); ++e)
+    for (const auto& p : prefixes)
+      if (element_names_[e].rfind(p, 0) == 0) {
+        element_on_[e] = enabled;
+        ++matched;
+      }
+  if (matched == 0)
+    throw Error(std::string("compiled: force group '") + forceGroupName(group) + "' matches no element");
+}
+
+void CompiledModel::channels(double t, const Eigen::VectorXd& y, std::vector<double>& out) {
+  Evaluation ev;
+  evaluate(t, y.head(kN), y.segment(kN, kN), ev);
+  channels::ChannelInputs in;
+  for (int i = 0; i < kN; ++i) in.q[i] = ev.q[i];
+  for (int c = 0; c < channels::kChannelElements; ++c) {
+    const ChannelSource& src = channel_rows_[c];
+    if (src.b >= 0)   // a lateral spring pair
+      in.elements[c] = channels::ElementState{0.5 * (ev.g[src.a] + ev.g[src.b]),
+                                              ev.spring_force[src.a] + ev.spring_force[src.b], true};
+    else
+      in.elements[c] = channels::ElementState{ev.g[src.a], ev.spring_force[src.a], ev.engaged[src.a]};
+  }
+  in.travel_to_solid_in = travel_to_solid_in_;
+  // T5000 points (exact): a = a_cg + alpha x r + w x (w x r); vertical at the ends, paper lateral (-X) above
+  for (int k = 0; k < 6; ++k) {
+    const Vector3d r = ev.car_R * t5000_points_[k];
+    const Vector3d a = ev.car_a + ev.car_alpha.cross(r) + ev.car_w.cross(ev.car_w.cross(r));
+    in.t5000_accel_in_per_s2[k] = k < 2 ? a[2] : -a[0];
+  }
+  in.cg_lateral_accel_in_per_s2 = ev.qdd[X1];
+  in.cg_vertical_accel_in_per_s2 = ev.qdd[Z1];
+  in.freight_accel_in_per_s2 = {ev.qdd[X6], ev.qdd[Y6], ev.qdd[Z6]};
+  in.kinetic_energy_in_lb = ev.kinetic_energy_in_lb;
+  in.potential_energy_in_lb = ev.potential_energy_in_lb;
+  in.dissipated_energy_in_lb = y.size() > 2 * kN ? y[2 * kN] : 0.0;
+  in.input_work_in_lb = y.size() > 2 * kN + 1 ? y[2 * kN + 1] : 0.0;
+  channels::assembleChannels(in, out);
+  if (freight_channels_)   // the scenario's one freight element by its name (scenario/FreightElements.h)
+    for (int k = 0; k < 3; ++k) out.push_back(ev.qdd[X6 + k] / units::kGravity_in_per_s2);
+}
+
+}  // namespace railcar::compiled
