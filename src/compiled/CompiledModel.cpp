@@ -38,22 +38,56 @@ Vector3d fromPaper(double x, double y, double z) { return Vector3d(-x, y, z); }
 const Vector3d kUp(0, 0, 1);
 const Vector3d kPaperLateral(-1, 0, 0);
 
-/// Body-fixed X-Y-Z angles of R (Simbody's Rotation::convertRotationToBodyFixedXYZ).
-Vector3d bodyFixedXYZ(const Matrix3d& R) {
-  const double ty = std::atan2(R(0, 2), std::sqrt(R(0, 0) * R(0, 0) + R(0, 1) * R(0, 1)));
-  const double tx = std::atan2(-R(1, 2), R(2, 2));
-  const double tz = std::atan2(-R(0, 1), R(0, 0));
-  return Vector3d(tx, ty, tz);
+/// Adds one body's part of M and Q over its NB coordinates `idx`: m Jv^T Jv + Jw^T I Jw and
+/// Jv^T fv + Jw^T fw.
+template <int NB>
+void projectBody(const generated::BodyKinematics& kin, double mass, const Matrix3d& I, const Vector3d& fv,
+                 const Vector3d& fw, const int* idx, Eigen::Matrix<double, kN, kN>& M, Vec& Q) {
+  constexpr int C = generated::kMaxBodyCoordinates;
+  using J = Eigen::Matrix<double, 3, C, Eigen::RowMajor>;
+  const Eigen::Matrix<double, 3, NB> Jv = Eigen::Map<const J>(kin.Jv).template leftCols<NB>();
+  const Eigen::Matrix<double, 3, NB> Jw = Eigen::Map<const J>(kin.Jw).template leftCols<NB>();
+  // by hand, the lower triangle (Eigen's products at these sizes go through its GEMM kernels)
+  const Eigen::Matrix<double, 3, NB> IJw = I.lazyProduct(Jw);
+  for (int i = 0; i < NB; ++i) {
+    Q[idx[i]] += Jv.col(i).dot(fv) + Jw.col(i).dot(fw);
+    for (int j = 0; j <= i; ++j) {
+      const double m = mass * Jv.col(i).dot(Jv.col(j)) + Jw.col(i).dot(IJw.col(j));
+      M(idx[i], idx[j]) += m;
+      if (j != i) M(idx[j], idx[i]) += m;
+    }
+  }
 }
 
-/// thetadot = N(theta) w for body-fixed X-Y-Z angles, w in the parent frame
-/// (Simbody's Rotation::calcNForBodyXYZInParentFrame).
-Matrix3d nForBodyXYZInParent(const Vector3d& th) {
-  const double s0 = std::sin(th[0]), c0 = std::cos(th[0]), s1 = std::sin(th[1]), c1 = std::cos(th[1]);
-  // w = [ex, Rx(t0) ey, Rx(t0) Ry(t1) ez] thetadot
-  Matrix3d Ninv;
-  Ninv << 1, 0, s1, 0, c0, -s0 * c1, 0, s0, c0 * c1;
-  return Ninv.inverse();
+/// x = M^-1 r on the N x N diagonal block of M at `base` (symmetric positive definite): Cholesky,
+/// fixed size (Eigen's LLT goes through its dynamic kernels at these sizes). False if not positive definite.
+template <int N>
+bool choleskySolve(const Eigen::Matrix<double, kN, kN>& M, int base, const Vec& r, Vec& x) {
+  double L[N][N];
+  for (int j = 0; j < N; ++j) {
+    double d = M(base + j, base + j);
+    for (int k = 0; k < j; ++k) d -= L[j][k] * L[j][k];
+    if (!(d > 0.0)) return false;
+    L[j][j] = std::sqrt(d);
+    const double inv = 1.0 / L[j][j];
+    for (int i = j + 1; i < N; ++i) {
+      double s = M(base + i, base + j);
+      for (int k = 0; k < j; ++k) s -= L[i][k] * L[j][k];
+      L[i][j] = s * inv;
+    }
+  }
+  double y[N];
+  for (int i = 0; i < N; ++i) {
+    double s = r[base + i];
+    for (int k = 0; k < i; ++k) s -= L[i][k] * y[k];
+    y[i] = s / L[i][i];
+  }
+  for (int i = N - 1; i >= 0; --i) {
+    double s = y[i];
+    for (int k = i + 1; k < N; ++k) s -= L[k][i] * x[base + k];
+    x[base + i] = s / L[i][i];
+  }
+  return true;
 }
 
 }  // namespace
@@ -202,17 +236,18 @@ void CompiledModel::build(const VehicleParameters& v, const Scenario& scenario, 
         const double sy = f == 0 ? 1.0 : -1.0;
         const Vector3d on_bolster = lat + Vector3d(0, sy * d2, 0);
         const Vector3d on_truck = lat + Vector3d(0, sy * d4, r4);
-        const std::string wv = "wedge_" + tag + "_" + fa;
-        Deflection& w = addRow(addElement(wv), wv, pair(tr, on_truck, bol, on_bolster, tr, kUp));
+        // the wedges act on their spring's deflection (the same points and direction in
+        // SimbodyModel::build): one row carries both, the damper switched with its own element
+        Deflection& w = rows_[deflectionIndex("susp_" + tag + "_" + fa)];
+        w.damper_element = addElement("wedge_" + tag + "_" + fa);
         w.c = c_vertical;
         w.f0 = f_vertical;
         const std::string ls = "lat_" + tag + "_" + fa;
         Deflection& l = addRow(addElement(ls), ls, pair(tr, on_truck, bol, on_bolster, kGround, kPaperLateral));
         l.k = v.suspension.lateral_stiffness_lb_per_in;
-        const std::string wl = "wedge_lat_" + tag + "_" + fa;
-        Deflection& x = addRow(addElement(wl), wl, pair(tr, on_truck, bol, on_bolster, kGround, kPaperLateral));
-        x.c = dp.lateral_to_vertical_ratio * c_vertical;
-        x.f0 = dp.lateral_to_vertical_ratio * f_vertical;
+        l.damper_element = addElement("wedge_lat_" + tag + "_" + fa);
+        l.c = dp.lateral_to_vertical_ratio * c_vertical;
+        l.f0 = dp.lateral_to_vertical_ratio * f_vertical;
       }
       {   // gib: bolster pin against the truck CG along the track's lateral axis
         const std::string nm = "gib_" + tag;
@@ -367,16 +402,26 @@ void CompiledModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& 
   }
   for (int r = 0; r < static_cast<int>(rows_.size()); ++r) {
     const Deflection& d = rows_[r];
-    const bool on = element_on_[d.element] != 0;
+    const bool spring_on = element_on_[d.element] != 0;
+    const bool damper_on = element_on_[d.damper_element >= 0 ? d.damper_element : d.element] != 0;
     double g = 0.0, gdot = 0.0;
     PairKinematics k;
     Vector3d n_T = Vector3d::Zero();   // angular springs: dg/dw_rel in the truck frame
     if (d.angular) {
+      // theta = body-fixed X-Y-Z angles of R_TB (Simbody's convertRotationToBodyFixedXYZ); the
+      // spring needs theta_c and row c of N(theta), thetadot = N w_rel (calcNForBodyXYZInParentFrame):
+      //   row 0: (1, s0 s1 / c1, -c0 s1 / c1),  row 2: (0, -s0 / c1, c0 / c1)
       const Matrix3d& R_GT = P.R[d.pair.a];
-      const Vector3d theta = bodyFixedXYZ(R_GT.transpose() * P.R[d.pair.b]);
-      const double sgn = d.angle_axis == 0 ? 1.0 : -1.0;
-      n_T = sgn * nForBodyXYZInParent(theta).row(d.angle_axis).transpose();
-      g = sgn * theta[d.angle_axis];
+      const Matrix3d R_TB = R_GT.transpose() * P.R[d.pair.b];
+      const double s1 = R_TB(0, 2), c1 = std::sqrt(R_TB(0, 0) * R_TB(0, 0) + R_TB(0, 1) * R_TB(0, 1));
+      const double s0 = -R_TB(1, 2) / c1, c0 = R_TB(2, 2) / c1;
+      if (d.angle_axis == 0) {   // pitch: g = theta_X
+        g = std::atan2(-R_TB(1, 2), R_TB(2, 2));
+        n_T = Vector3d(1.0, s0 * s1 / c1, -c0 * s1 / c1);
+      } else {                   // yaw: g = -theta_Z
+        g = -std::atan2(-R_TB(0, 1), R_TB(0, 0));
+        n_T = -Vector3d(0.0, -s0 / c1, c0 / c1);
+      }
       gdot = n_T.dot(R_GT.transpose() * (P.w[d.pair.b] - P.w[d.pair.a]));
     } else {
       k = pairKinematics(d.pair, P);
@@ -405,10 +450,11 @@ void CompiledModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& 
     ev.engaged[r] = !d.switching || g < 0.0;
     ev.spring_force[r] = ev.engaged[r] ? d.k * g : 0.0;
     ev.damper_force[r] = d.c * gdot + (d.f0 != 0.0 ? d.f0 * std::tanh(gdot / veps_) : 0.0);
-    if (!on) continue;   // the audit's force groups switch the element's forces and its reports' sums
-    if (ev.engaged[r]) V += 0.5 * d.k * g * g;
-    const double F = ev.spring_force[r] + ev.damper_force[r];
-    P_diss += ev.damper_force[r] * gdot;
+    // the audit's force groups switch an element's forces and its reports' sums
+    const double Fs = spring_on ? ev.spring_force[r] : 0.0, Fd = damper_on ? ev.damper_force[r] : 0.0;
+    if (spring_on && ev.engaged[r]) V += 0.5 * d.k * g * g;
+    const double F = Fs + Fd;
+    P_diss += Fd * gdot;
     P_in += F * ev.g_input_rate[r];
     if (F == 0.0) continue;
     if (d.angular) {   // tau_B = -M R_GT n_T on the bolster, the opposite on the truck
@@ -434,35 +480,27 @@ void CompiledModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& 
   Eigen::Matrix<double, kN, kN> M = Eigen::Matrix<double, kN, kN>::Zero();
   Vec Q = Vec::Zero();
   double T = 0.0;
-  constexpr int C = generated::kMaxBodyCoordinates;
   for (int b = 0; b < kNB; ++b) {
     const generated::BodyKinematics& kin = P.kin[b];
     const Body& body = bodies_[b];
-    const int nb = generated::kBodyNumCoordinates[b];
-    const int* idx = generated::kBodyCoordinates[b];
-    const Eigen::Map<const Eigen::Matrix<double, 3, C, Eigen::RowMajor>> Jv(kin.Jv), Jw(kin.Jw);
     const Matrix3d I = P.R[b] * body.inertia.asDiagonal() * P.R[b].transpose();
     const Vector3d Iw = I * P.w[b];
     const Vector3d fv = f[b] - body.mass * Vector3d(kin.av0[0], kin.av0[1], kin.av0[2]);
     const Vector3d fw = tau[b] - I * Vector3d(kin.aw0[0], kin.aw0[1], kin.aw0[2]) - P.w[b].cross(Iw);
     T += 0.5 * (body.mass * P.v[b].squaredNorm() + P.w[b].dot(Iw));
-    const Eigen::Matrix<double, 3, C> IJw = I * Jw;
-    for (int i = 0; i < nb; ++i) {
-      Q[idx[i]] += Jv.col(i).dot(fv) + Jw.col(i).dot(fw);
-      for (int j = 0; j <= i; ++j) {
-        const double m = body.mass * Jv.col(i).dot(Jv.col(j)) + Jw.col(i).dot(IJw.col(j));
-        M(idx[i], idx[j]) += m;
-        if (j != i) M(idx[j], idx[i]) += m;
-      }
+    switch (generated::kBodyNumCoordinates[b]) {   // fixed-size products per body
+      case 6: projectBody<6>(kin, body.mass, I, fv, fw, generated::kBodyCoordinates[b], M, Q); break;
+      case 9: projectBody<9>(kin, body.mass, I, fv, fw, generated::kBodyCoordinates[b], M, Q); break;
+      case 5: projectBody<5>(kin, body.mass, I, fv, fw, generated::kBodyCoordinates[b], M, Q); break;
+      case 3: projectBody<3>(kin, body.mass, I, fv, fw, generated::kBodyCoordinates[b], M, Q); break;
+      default: throw Error("compiled: a body with " + std::to_string(generated::kBodyNumCoordinates[b]) + " coordinates");
     }
   }
   // blocks: car body and bolsters (q1..q14), each truck's angles, the rest single masses
-  Eigen::LLT<Eigen::Matrix<double, kCoupled, kCoupled>> llt(M.topLeftCorner<kCoupled, kCoupled>());
-  ev.qdd.head<kCoupled>() = llt.solve(Q.head<kCoupled>());
-  for (int base : {PSI4, PSI5}) {
-    const Eigen::Matrix3d Mt = M.block<3, 3>(base, base);
-    ev.qdd.segment<3>(base) = Mt.llt().solve(Q.segment<3>(base));
-  }
+  if (!choleskySolve<kCoupled>(M, 0, Q, ev.qdd) || !choleskySolve<3>(M, PSI4, Q, ev.qdd) ||
+      !choleskySolve<3>(M, PSI5, Q, ev.qdd))
+    throw Error("compiled: the mass matrix is not positive definite at t = " + std::to_string(t) +
+                " s (check the vehicle's masses and inertias)");
   for (int i : {X4, Z4, X5, Z5, X6, Y6, Z6}) ev.qdd[i] = Q[i] / M(i, i);
 
   // the car body's accelerations (channels): a = Jv qdd + Jv' qd, alpha = Jw qdd + Jw' qd
@@ -472,8 +510,8 @@ void CompiledModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& 
     for (int j = 0; j < generated::kBodyNumCoordinates[Car]; ++j) {
       const double u = ev.qdd[generated::kBodyCoordinates[Car][j]];
       for (int r = 0; r < 3; ++r) {
-        a[r] += kin.Jv[C * r + j] * u;
-        al[r] += kin.Jw[C * r + j] * u;
+        a[r] += kin.Jv[generated::kMaxBodyCoordinates * r + j] * u;
+        al[r] += kin.Jw[generated::kMaxBodyCoordinates * r + j] * u;
       }
     }
     ev.car_a = a;
@@ -514,8 +552,11 @@ Eigen::VectorXd CompiledModel::stateAtRest(const Eigen::VectorXd& q) const {
 }
 
 void CompiledModel::derivative(double t, const Eigen::VectorXd& y, Eigen::VectorXd& ydot) {
-  Evaluation ev;
+  Evaluation& ev = last_;
   evaluate(t, y.head(kN), y.segment(kN, kN), ev);
+  last_t_ = t;
+  last_y_ = y;
+  last_valid_ = true;
   ydot.resize(stateSize());
   ydot.head(kN) = ev.qd;
   ydot.segment(kN, kN) = ev.qdd;
@@ -524,6 +565,15 @@ void CompiledModel::derivative(double t, const Eigen::VectorXd& y, Eigen::Vector
   if (!ydot.allFinite())
     throw Error("compiled: the state derivative is not finite at t = " + std::to_string(t) +
                 " s (the run diverged)");
+}
+
+bool CompiledModel::isLastDerivativePoint(double t, const Eigen::VectorXd& y) const {
+  // the integrator's last stage is its accepted step's end, where the run then asks for the
+  // channels on the dense output: the same state to round-off (1e-13 relative)
+  if (!last_valid_ || t != last_t_ || y.size() != last_y_.size()) return false;
+  for (Eigen::Index i = 0; i < y.size(); ++i)
+    if (std::fabs(y[i] - last_y_[i]) > 1e-13 * std::max(1.0, std::fabs(y[i]))) return false;
+  return true;
 }
 
 Eigen::VectorXd CompiledModel::accelerationsAt(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
@@ -554,6 +604,7 @@ void CompiledModel::witnesses(double t, const Eigen::VectorXd& y, Eigen::VectorX
 
 void CompiledModel::setForceGroupEnabled(const std::string& name, bool enabled) {
   const ForceGroup group = parseForceGroup(name);   // throws for an unknown name
+  last_valid_ = false;
   // element name prefixes of each group (sim/ForceGroups.h), as the Simbody engine's elements
   std::vector<std::string> prefixes;
 #pragma GCC diagnostic push
@@ -587,8 +638,10 @@ void CompiledModel::setForceGroupEnabled(const std::string& name, bool enabled) 
 }
 
 void CompiledModel::channels(double t, const Eigen::VectorXd& y, std::vector<double>& out) {
-  Evaluation ev;
-  evaluate(t, y.head(kN), y.segment(kN, kN), ev);
+  Evaluation fresh;
+  const bool reuse = isLastDerivativePoint(t, y);   // a step's end: its last stage's evaluation
+  if (!reuse) evaluate(t, y.head(kN), y.segment(kN, kN), fresh);
+  const Evaluation& ev = reuse ? last_ : fresh;
   channels::ChannelInputs in;
   for (int i = 0; i < kN; ++i) in.q[i] = ev.q[i];
   for (int c = 0; c < channels::kChannelElements; ++c) {

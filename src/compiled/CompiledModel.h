@@ -57,6 +57,7 @@ struct PointPair {
 struct Deflection {
   std::string name;            // e.g. "cp_front_left" (the engines' element names)
   int element = 0;             // index into elementNames() (force groups switch elements)
+  int damper_element = -1;     // the element of the damper part if another (a wedge on its spring)
   bool angular = false;        // yaw/pitch spring: relative X-Y-Z angle of pair.b (bolster) in pair.a (truck)
   int angle_axis = 0;          // 0: pitch (theta_X), 2: yaw (-theta_Z)
   PointPair pair;
@@ -157,6 +158,12 @@ class CompiledModel : public Engine {
   std::vector<std::string> channel_names_;
   bool freight_channels_ = false;
   mutable long evaluations_ = 0;
+  /// The last derivative()'s evaluation and point: channels() at a step's end reuses it.
+  Evaluation last_;
+  double last_t_ = 0.0;
+  Eigen::VectorXd last_y_;
+  bool last_valid_ = false;
+  bool isLastDerivativePoint(double t, const Eigen::VectorXd& y) const;
 };
 
 }  // namespace railcar::compiled

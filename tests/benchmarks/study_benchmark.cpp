@@ -162,4 +162,29 @@ BENCHMARK_CAPTURE(study_sweep, simbody_jobs1, "simbody", 1)
 BENCHMARK_CAPTURE(study_sweep, simbody_jobs2, "simbody", 2)
     ->Unit(benchmark::kSecond)->Iterations(1)->MeasureProcessCPUTime()->UseRealTime();
 
+// The exact compiled engine (docs/compiled.md): viscous and Coulomb (it declines the stick-slip
+// friction_wedge), the evaluations, the sweep.
+BENCHMARK_CAPTURE(study_run, compiled_rocking_viscous, "compiled", "rocking", DampingModel::Viscous,
+                  TruckType::ConstantDamped)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime();
+BENCHMARK_CAPTURE(study_run, compiled_rocking_coulomb, "compiled", "rocking", DampingModel::Coulomb,
+                  TruckType::ConstantDamped)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime();
+BENCHMARK_CAPTURE(study_run, compiled_bounce_viscous, "compiled", "bounce", DampingModel::Viscous,
+                  TruckType::ConstantDamped)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime();
+BENCHMARK_CAPTURE(study_run, compiled_rocking_viscous_events, "compiled", "rocking", DampingModel::Viscous,
+                  TruckType::ConstantDamped, true)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime();
+BENCHMARK_CAPTURE(study_evaluation, compiled_derivative, "compiled", false)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(study_evaluation, compiled_channels, "compiled", true)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(study_sweep, compiled_jobs1, "compiled", 1)
+    ->Unit(benchmark::kSecond)->Iterations(1)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK_CAPTURE(study_sweep, compiled_jobs2, "compiled", 2)
+    ->Unit(benchmark::kSecond)->Iterations(1)->MeasureProcessCPUTime()->UseRealTime();
+
 }  // namespace

@@ -168,6 +168,26 @@ TEST(CompiledEngine, ShortRockingRunAgreesWithSimbodyToIntegrationTolerance) {
   EXPECT_GT(compared, 50);
 }
 
+TEST(CompiledEngine, ChannelsAtTheLastDerivativePointReuseItsEvaluation) {
+  // channels() right after derivative() at the same point (a step's end) reuse that evaluation: the
+  // same values as a fresh engine's, and one evaluation fewer
+  const auto c = loadShipped("rocking");
+  auto a = makeEngine("compiled", c.vehicle, c.scenario);
+  auto b = makeEngine("compiled", c.vehicle, c.scenario);
+  Eigen::VectorXd y = a->stateAtRest(a->staticEquilibrium(a->railInputs(0.3)));
+  for (int i = 0; i < kN; ++i) y[kN + i] = 0.01 * std::sin(1.0 + i);
+  Eigen::VectorXd ydot;
+  a->derivative(0.3, y, ydot);
+  const long before = a->evaluationCount();
+  std::vector<double> va, vb;
+  a->channels(0.3, y, va);
+  EXPECT_EQ(a->evaluationCount(), before);
+  b->channels(0.3, y, vb);
+  EXPECT_EQ(va, vb);
+  a->channels(0.31, y, va);   // another point: evaluated anew
+  EXPECT_EQ(a->evaluationCount(), before + 1);
+}
+
 TEST(CompiledEngine, DeclinesWhatItDoesNotModel) {
   auto c = loadShipped("rocking");
   c.vehicle.damping.model = DampingModel::FrictionWedge;
