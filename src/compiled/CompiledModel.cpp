@@ -63,30 +63,44 @@ void projectBody(const generated::BodyKinematics& kin, double mass, const Matrix
 /// fixed size (Eigen's LLT goes through its dynamic kernels at these sizes). False if not positive definite.
 template <int N>
 bool choleskySolve(const Eigen::Matrix<double, kN, kN>& M, int base, const Vec& r, Vec& x) {
-  double L[N][N];
+  // right-looking, column by column: the updates of one step are independent (no serial chain)
+  double A[N][N];   // A[j][i] = M(base + i, base + j), the lower triangle used
+#pragma GCC unroll 16
+  for (int j = 0; j < N; ++j)
+#pragma GCC unroll 16
+    for (int i = j; i < N; ++i) A[j][i] = M(base + i, base + j);
+  double inv_diag[N];
+#pragma GCC unroll 16
   for (int j = 0; j < N; ++j) {
-    double d = M(base + j, base + j);
-    for (int k = 0; k < j; ++k) d -= L[j][k] * L[j][k];
-    if (!(d > 0.0)) return false;
-    L[j][j] = std::sqrt(d);
-    const double inv = 1.0 / L[j][j];
-    for (int i = j + 1; i < N; ++i) {
-      double s = M(base + i, base + j);
-      for (int k = 0; k < j; ++k) s -= L[i][k] * L[j][k];
-      L[i][j] = s * inv;
+    if (!(A[j][j] > 0.0)) return false;
+    const double l = std::sqrt(A[j][j]);
+    inv_diag[j] = 1.0 / l;
+#pragma GCC unroll 16
+    for (int i = j + 1; i < N; ++i) A[j][i] *= inv_diag[j];   // L(i, j)
+#pragma GCC unroll 16
+    for (int k = j + 1; k < N; ++k) {
+      const double ljk = A[j][k];
+#pragma GCC unroll 16
+      for (int i = k; i < N; ++i) A[k][i] -= A[j][i] * ljk;
     }
   }
   double y[N];
-  for (int i = 0; i < N; ++i) {
-    double s = r[base + i];
-    for (int k = 0; k < i; ++k) s -= L[i][k] * y[k];
-    y[i] = s / L[i][i];
+#pragma GCC unroll 16
+  for (int i = 0; i < N; ++i) y[i] = r[base + i];
+#pragma GCC unroll 16
+  for (int j = 0; j < N; ++j) {   // L y = r
+    y[j] *= inv_diag[j];
+#pragma GCC unroll 16
+    for (int i = j + 1; i < N; ++i) y[i] -= A[j][i] * y[j];
   }
-  for (int i = N - 1; i >= 0; --i) {
-    double s = y[i];
-    for (int k = i + 1; k < N; ++k) s -= L[k][i] * x[base + k];
-    x[base + i] = s / L[i][i];
+#pragma GCC unroll 16
+  for (int j = N - 1; j >= 0; --j) {   // L^T x = y
+    y[j] *= inv_diag[j];
+#pragma GCC unroll 16
+    for (int i = 0; i < j; ++i) y[i] -= A[i][j] * y[j];
   }
+#pragma GCC unroll 16
+  for (int i = 0; i < N; ++i) x[base + i] = y[i];
   return true;
 }
 
