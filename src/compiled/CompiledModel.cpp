@@ -619,27 +619,11 @@ void CompiledModel::witnesses(double t, const Eigen::VectorXd& y, Eigen::VectorX
 void CompiledModel::setForceGroupEnabled(const std::string& name, bool enabled) {
   const ForceGroup group = parseForceGroup(name);   // throws for an unknown name
   last_valid_ = false;
-  // element name prefixes of each group (sim/ForceGroups.h), as the Simbody engine's elements
-  std::vector<std::string> prefixes;
-#pragma GCC diagnostic push
-#pragma GCC diagnostic error "-Wswitch"   // every group has its elements here
-  switch (group) {
-    case ForceGroup::Gravity:
-      gravity_on_ = enabled;
-      return;
-    case ForceGroup::CenterPlates: prefixes = {"cp_"}; break;
-    case ForceGroup::SideBearings: prefixes = {"sb_"}; break;
-    case ForceGroup::SpringGroups: prefixes = {"springs_"}; break;
-    case ForceGroup::Wedges: prefixes = {"wedge_"}; break;
-    case ForceGroup::LateralSprings: prefixes = {"lat_"}; break;
-    case ForceGroup::Gibs: prefixes = {"gib_"}; break;
-    case ForceGroup::TrackVertical: prefixes = {"track_"}; break;
-    case ForceGroup::TrackLateral: prefixes = {"tracklat_"}; break;
-    case ForceGroup::YawPitchSprings: prefixes = {"yaw_", "pitch_"}; break;
-    case ForceGroup::FreightCushion: prefixes = {"freight"}; break;
-    case ForceGroup::Coupler: prefixes = {"coupler"}; break;
+  if (group == ForceGroup::Gravity) {
+    gravity_on_ = enabled;
+    return;
   }
-#pragma GCC diagnostic pop
+  const std::vector<std::string>& prefixes = multibodyElementPrefixes(group);   // as the Simbody engine's
   int matched = 0;
   for (std::size_t e = 0; e < element_names_.size(); ++e)
     for (const auto& p : prefixes)

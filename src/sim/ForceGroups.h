@@ -67,4 +67,10 @@ inline const std::vector<std::string>& forceGroups() {
 /// The group named `name`; throws railcar::Error "unknown force group 'NAME' (expected: ...)".
 ForceGroup parseForceGroup(const std::string& name);
 
+/// The element-name prefixes of a group in the engines built from the Simbody model's element
+/// table (src/simbody/SimbodyModel.cpp, src/compiled/CompiledModel.cpp: one element "cp_front" per
+/// plate, "springs_*" per spring group with its bottoming, "wedge_*" vertical and lateral, ...);
+/// empty for Gravity, which is no element.
+const std::vector<std::string>& multibodyElementPrefixes(ForceGroup g);
+
 }  // namespace railcar

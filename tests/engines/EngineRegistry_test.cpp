@@ -77,7 +77,7 @@ TEST(EngineRegistry, TheRigidOnlyEngineRefusesAFlexibleCarBody) {
 
 /// The layering the table exists for: no file of src/sim/ includes an engine's folder, the table or a higher layer.
 TEST(EngineRegistry, SimNamesNoEngine) {
-  const std::regex engine_include(R"(#include\s+"(closedform|simbody|engines|analysis|studies|app)/)");
+  const std::regex engine_include(R"(#include\s+"(closedform|simbody|compiled|engines|analysis|studies|app)/)");
   int files = 0;
   for (const auto& entry : std::filesystem::directory_iterator(RAILCAR_SOURCE_DIR "/src/sim")) {
     std::ifstream in(entry.path());
