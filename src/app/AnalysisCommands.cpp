@@ -22,6 +22,7 @@
 #include "app/RunReports.h"
 #include "analysis/Spectrum.h"
 #include "analysis/Sweep.h"
+#include "analysis/SweepVerification.h"
 #include "core/Error.h"
 #include "core/NumberText.h"
 #include "engines/EngineRegistry.h"
@@ -91,6 +92,8 @@ struct AnalysisCommands::State {
     std::string direction;             // empty: independent runs
     SteadyStateChoice steady;
     bool quiet = false;
+    std::string verify_with;           // empty: no verification (docs/compiled.md "Studies")
+    int verify_cases = 3;
   } sw;
 
   struct {
@@ -147,6 +150,13 @@ AnalysisCommands::AnalysisCommands(CLI::App& app) : s_(std::make_unique<State>()
   addSteadyStateOptions(s.sweep, s.sw.steady);
   s.sweep->add_option("--out", s.sw.out, "output directory (default: out/sweep-SCENARIO)");
   s.sweep->add_flag("--quiet", s.sw.quiet, "no progress bar");
+  s.sweep->add_option("--verify-with", s.sw.verify_with,
+                      "rerun the sweep's worst cases (largest critical metric) on this engine, e.g. simbody, and "
+                      "report the headline metrics' relative differences in sweep.json \"verification\" "
+                      "(docs/compiled.md)")
+      ->check(CLI::IsMember(engineNames()));
+  s.sweep->add_option("--verify-cases", s.sw.verify_cases, "how many worst cases --verify-with reruns (default 3)")
+      ->check(CLI::Range(1, 1000));
 
   // ------------------------------------------------------------ modes
   s.modes = app.add_subcommand(
@@ -351,7 +361,16 @@ int AnalysisCommands::State::runSweep() {
   ResultFolder folder(sw.out.empty() ? defaultOutputFolder("sweep-", scenario.name) : sw.out, sweepFolderEntries());
 
   const analysis::SweepResult r = analysis::runSweep(vehicle, scenario, speeds, o, progress);
-  const nlohmann::json j = sweepReport(r, model, o.integrator.relative_tolerance);
+  nlohmann::json j = sweepReport(r, model, o.integrator.relative_tolerance);
+  std::optional<analysis::SweepVerification> verification;
+  if (!sw.verify_with.empty()) {   // the worst cases again on the reference engine, at its own tolerance
+    analysis::SweepOptions ov = o;
+    ov.engine = sw.verify_with;
+    ov.integrator = defaultIntegratorOptions(sw.verify_with);
+    if (sw.rtol) ov.integrator = o.integrator;
+    verification = analysis::verifySweep(vehicle, scenario, r, ov, sw.verify_cases);
+    j["verification"] = analysis::verificationJson(*verification);
+  }
   writeTextFileAtomically(folder.file("sweep.csv"), analysis::sweepCsv(r));
   writeTextFileAtomically(folder.file("sweep.json"), j.dump(2) + "\n");
   folder.commit();
@@ -364,7 +383,9 @@ int AnalysisCommands::State::runSweep() {
     std::cout << r.duration_s << " s each";
   std::cout << ", engine " << r.engine << ", " << r.jobs << " jobs"
             << (sw.direction.empty() ? "" : ", direction " + sw.direction) << "\n\n"
-            << analysis::formatSweepTable(r) << "wrote " << dir << "/sweep.csv and " << dir << "/sweep.json\n"
+            << analysis::formatSweepTable(r);
+  if (verification) std::cout << "\n" << analysis::formatVerificationTable(*verification, r.engine) << "\n";
+  std::cout << "wrote " << dir << "/sweep.csv and " << dir << "/sweep.json\n"
             << std::fixed << std::setprecision(1) << "wall time " << r.wall_time_s << " s\n";
   return 0;
 }
