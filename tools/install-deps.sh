@@ -12,7 +12,7 @@ PACKAGES=(
   libbenchmark-dev     # Google Benchmark: wall time per simulated second
   libsimbody-dev       # Simbody 3.7: the multibody engine (--engine simbody)
   libfftw3-dev         # FFTW 3.3: spectra and PSD (railcar spectrum)
-  python3 python3-sympy  # closed-form generator (tools/derive_closedform.py) and its up-to-date test
+  python3 python3-sympy  # closed-form and compiled-engine generators (tools/derive_closedform.py, tools/derive_compiled.py) and their up-to-date tests
   libceres-dev         # Ceres 2.1: least squares of railcar calibrate
   python3-matplotlib python3-numpy  # figures: tools/plot.py, railcar run --plot, and their tests
   clang-14 libfuzzer-14-dev  # libFuzzer targets of the file parsers (tests/fuzz, docs/reliability.md)

@@ -64,6 +64,16 @@ TEST(CompiledEngine, AccelerationsAgreeWithSimbodyAtLargeRandomStates) {
   }
 }
 
+TEST(CompiledEngine, CoulombWedgesAgreeWithSimbody) {
+  // the regularized Coulomb law F0 tanh(gdot / v_eps) on the same deflection rates
+  auto c = loadShipped("rocking");
+  c.vehicle.damping.model = DampingModel::Coulomb;
+  auto sb = makeEngine("simbody", c.vehicle, c.scenario);
+  auto cc = makeEngine("compiled", c.vehicle, c.scenario);
+  const Eigen::VectorXd q0 = cc->staticEquilibrium({});
+  for (double A : {1e-3, 0.1}) EXPECT_LT(maxRelativeDifference(*sb, *cc, q0, A, 4), 1e-9) << A;
+}
+
 TEST(CompiledEngine, AuditAgainstSimbodyAtEveryAmplitude) {
   // railcar audit --engines simbody,compiled: the perturbation responses a(q0 + dq) - a(q0).
   // Above 1e-4 they agree to 1e-9 relative. Below, the difference is an absolute floor of about
