@@ -4,7 +4,9 @@
 Runs `railcar run` at each --rtol, with and without event location, and compares the maximum and
 the minimum of every channel over the output samples with a reference run (event location on,
 tight tolerance). Prints a markdown table: per run the worst channel's peak deviation relative to
-that channel's largest magnitude in the reference, which channel it is, the force evaluations,
+that channel's largest magnitude in the reference, which channel it is (channels whose reference stays
+below 1e-6 of their unit, the round-off of a symmetric case such as the bounce's yaw and lateral
+channels, are not compared), the force evaluations,
 rejected steps, events and the CPU time of the run (getrusage of the child, so that the figure
 means something on a loaded machine).
 
@@ -26,8 +28,7 @@ def run(railcar, args, rtol, events, out):
            "--duration-s", str(args.duration_s), "--rtol", repr(rtol), "--out", out]
     if args.damping:
         cmd += ["--damping", args.damping]
-    if events:
-        cmd.append("--event-location")
+    cmd.append("--event-location" if events else "--no-event-location")
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
@@ -52,21 +53,23 @@ def main():
     p.add_argument("--damping", default="")
     p.add_argument("--rtols", default="1e-4,1e-5,1e-6,1e-7")
     p.add_argument("--reference-rtol", type=float, default=1e-10)
+    p.add_argument("--events-only", action="store_true", help="only the runs with event location (the default)")
     a = p.parse_args()
     tmp = tempfile.mkdtemp(prefix="railcar-tol-")
     ref, ref_cpu, _ = run(a.railcar, a, a.reference_rtol, True, os.path.join(tmp, "ref"))
     print(f"{a.engine}, {a.scenario} {a.speed_mph} mph, {a.duration_s} s; reference rtol {a.reference_rtol:g} "
-          f"with event location ({ref_cpu:.2f} s CPU); {len(ref)} channels")
+          f"with event location ({ref_cpu:.2f} s CPU); {len(ref)} channels, "
+          f"{sum(max(abs(h), abs(l)) >= 1e-6 for h, l in ref.values())} above round-off compared")
     print()
     print("| --rtol | event location | worst peak deviation | channel | evaluations | rejected | events | CPU s |")
     print("|---|---|---|---|---|---|---|---|")
     for rtol in [float(x) for x in a.rtols.split(",")]:
-        for events in (False, True):
+        for events in ((True,) if a.events_only else (False, True)):
             peaks, cpu, info = run(a.railcar, a, rtol, events, os.path.join(tmp, f"{rtol:g}-{events}"))
             worst, worst_name = 0.0, ""
             for n, (hi, lo) in ref.items():
                 scale = max(abs(hi), abs(lo))
-                if scale == 0.0:
+                if scale < 1e-6:   # round-off only (deg, in, g, lb, in*lb: all far below a reading)
                     continue
                 d = max(abs(peaks[n][0] - hi), abs(peaks[n][1] - lo)) / scale
                 if d > worst:

@@ -16,9 +16,9 @@ struct RunOptions {
   /// --rtol; empty: the engine's default (engineInfo(engine).default_relative_tolerance). The
   /// absolute tolerance is relative / 100 in the state's units (in, rad).
   std::optional<double> relative_tolerance;
-  /// --event-location: end a step at every clearance switch and rail-input kink
-  /// (docs/numerics.md "Event location"); off by default.
-  bool locate_events = false;
+  /// --event-location / --no-event-location: end a step at every clearance switch and rail-input
+  /// kink (docs/numerics.md "Event location"); on by default.
+  bool locate_events = true;
   SteadyStateOptions steady_state;                   // --settle-*: run until periodic
 };
 

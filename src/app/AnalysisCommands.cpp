@@ -88,6 +88,7 @@ struct AnalysisCommands::State {
     int jobs = 0;
     std::string out;
     std::optional<double> rtol;        // empty: the engine's default
+    bool event_location = true;        // --event-location / --no-event-location
     std::string direction;             // empty: independent runs
     SteadyStateChoice steady;
     bool quiet = false;
@@ -139,6 +140,9 @@ AnalysisCommands::AnalysisCommands(CLI::App& app) : s_(std::make_unique<State>()
                       "dopri5 relative tolerance (absolute = rtol/100); default: " + defaultToleranceList() +
                           " (docs/performance.md)")
       ->check(checkedNumber(option_bounds::kRtol));
+  s.sweep->add_flag("--event-location,!--no-event-location", s.sw.event_location,
+                    "dopri5: end a step at every clearance switch and rail-input kink (the default); "
+                    "--no-event-location steps over them (docs/numerics.md \"Event location\")");
   s.sweep->add_option("--direction", s.sw.direction,
                       "up | down | both: run the speeds in order, each continuing from the previous speed's final "
                       "state (rising, falling, or both branches), to show the jump and its hysteresis; default: each "
@@ -337,6 +341,7 @@ int AnalysisCommands::State::runSweep() {
   o.direction = analysis::parseSweepDirection(sw.direction);
   o.steady_state = steadyStateOptions(sw.steady);
   o.integrator = defaultIntegratorOptions(sw.model.engine);
+  o.integrator.locate_events = sw.event_location;
   if (sw.rtol) {
     o.integrator.relative_tolerance = *sw.rtol;
     o.integrator.absolute_tolerance = *sw.rtol * 1e-2;

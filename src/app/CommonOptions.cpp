@@ -145,9 +145,10 @@ void addIntegratorOptions(CLI::App* cmd, IntegratorChoice& c) {
                   "dopri5 relative tolerance (absolute = rtol/100 in in, rad); default: " + defaultToleranceList() +
                       " (docs/performance.md)")
       ->check(checkedNumber(option_bounds::kRtol));
-  cmd->add_flag("--event-location", c.event_location,
+  cmd->add_flag("--event-location,!--no-event-location", c.event_location,
                 "dopri5: end a step at every clearance switch (located on the dense output) and at the "
-                "rail inputs' kinks instead of stepping over them (docs/numerics.md \"Event location\")");
+                "rail inputs' kinks instead of stepping over them (the default); --no-event-location steps "
+                "over them (docs/numerics.md \"Event location\")");
 }
 
 void addSteadyStateOptions(CLI::App* cmd, SteadyStateChoice& c) {

@@ -75,7 +75,7 @@ struct IntegratorChoice {
   std::string method = "dopri5";
   double step_s = 1.0e-4;
   std::optional<double> rtol;          // empty: the engine's default (defaultRelativeTolerance)
-  bool event_location = false;         // --event-location (docs/numerics.md "Event location")
+  bool event_location = true;          // --event-location / --no-event-location (docs/numerics.md "Event location")
 };
 
 void addIntegratorOptions(CLI::App* cmd, IntegratorChoice& c);

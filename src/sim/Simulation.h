@@ -23,10 +23,10 @@ struct IntegratorOptions {
   double relative_tolerance = 1.0e-7;  // adaptive method (docs/numerics.md)
   double absolute_tolerance = 1.0e-9;  // in the state's units (in, rad, in/s, rad/s)
   /// dopri5 locates the switches of the engine's clearances (Engine::witnesses), ends a step at
-  /// each and stops at the rail inputs' kinks (docs/numerics.md "Event location"). Off by
-  /// default: it removes most rejected steps, but the rocking run's energy balance at rtol 1e-9
-  /// is worse with it (an open finding of issue 16, docs/performance.md).
-  bool locate_events = false;
+  /// each and stops at the rail inputs' kinks (docs/numerics.md "Event location"). On by
+  /// default since issue 16 (fewer evaluations, almost no rejected steps, and the energy balance
+  /// closes to round-off); false: the integrator steps over them (--no-event-location).
+  bool locate_events = true;
 };
 
 /// Called now and then with the fraction done (0..1) and the simulated time.

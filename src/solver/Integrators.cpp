@@ -40,6 +40,14 @@ void checkFinite(const Eigen::VectorXd& y, double t) {
                 " s (the run diverged)");
 }
 
+/// How far from a breakpoint b the stages that end or start a step there evaluate the right-hand
+/// side: at b - d (the left limit) and b + d (the right limit). A breakpoint computed from a
+/// formula (a rail joint's cusp at (pi k + phase) / omega) lies within a few ulps of the true
+/// kink, and the inputs at exactly b (sin(pi k) ~ +-1e-16) fall on either side at random: 1e-12 s
+/// (relative, above 1 s) is far outside that round-off and changes f by f' d, far below any
+/// tolerance. Kinks closer together than this are one breakpoint (Track::kinkTimes).
+double breakpointSide(double b) { return 1e-12 * std::max(1.0, std::fabs(b)); }
+
 /// Next time the integrator must stop at: the next output time or breakpoint.
 double nextStop(double t, double t_out, const std::vector<double>& breakpoints) {
   double stop = t_out;
@@ -59,17 +67,23 @@ class LinearStep : public DenseStep {
   }
 };
 
-/// Dormand-Prince's continuous extension (Hairer's CONTD5) over one step.
+/// Dormand-Prince's continuous extension (Hairer's CONTD5) of a step of length h from t0; the
+/// step reported may end a little past t0 + h (t1 > t0 + h: carried across a located switch,
+/// docs/numerics.md "Event location"), where the polynomial is extrapolated.
 class DopriStep : public DenseStep {
  public:
   const Eigen::VectorXd *r1 = nullptr, *r2 = nullptr, *r3 = nullptr, *r4 = nullptr, *r5 = nullptr,
                         *y_end = nullptr;
+  double h = 0.0;   // the step the coefficients are for
   void stateAt(double t, Eigen::VectorXd& y) const override {
     if (t >= t1) {
       y = *y_end;
       return;
     }
-    const double th = (t - t0) / (t1 - t0);
+    polynomialAt(t, y);
+  }
+  void polynomialAt(double t, Eigen::VectorXd& y) const {
+    const double th = (t - t0) / h;
     const double th1 = 1.0 - th;
     y = *r1 + th * (*r2 + th1 * (*r3 + th * (*r4 + th1 * *r5)));
   }
@@ -82,11 +96,16 @@ bool anySwitched(const Eigen::VectorXd& w0, const Eigen::VectorXd& w) {
   return false;
 }
 
+/// A located switch: no witness has switched at a, one has at b, b - a <= the time tolerance.
+struct SwitchBracket {
+  double a, b;
+};
+
 /// The earliest switch of the witnesses inside a step, given their values w0 at its start and w1
-/// at its end (some switched): a time b with a switch there and none at b - tol (Illinois'
-/// regula falsi on the earliest linear root estimate, halving when one end stalls).
-double locateSwitch(const EventFunctions& events, const DenseStep& step, const Eigen::VectorXd& w0,
-                    const Eigen::VectorXd& w1, Eigen::VectorXd& y, Eigen::VectorXd& w, long& evaluations) {
+/// at its end (some switched): the bracket [a, b] around it (Illinois' regula falsi on the
+/// earliest linear root estimate, halving when one end stalls).
+SwitchBracket locateSwitch(const EventFunctions& events, const DenseStep& step, const Eigen::VectorXd& w0,
+                           const Eigen::VectorXd& w1, Eigen::VectorXd& y, Eigen::VectorXd& w, long& evaluations) {
   double a = step.t0, b = step.t1;
   Eigen::VectorXd wa = w0, wb = w1;
   int stalled_a = 0, stalled_b = 0;   // consecutive moves of the other end
@@ -117,7 +136,7 @@ double locateSwitch(const EventFunctions& events, const DenseStep& step, const E
       stalled_a = 0;
     }
   }
-  return b;
+  return {a, b};
 }
 
 }  // namespace
@@ -220,7 +239,8 @@ IntegrationStats integrateDopri5(const OdeFunction& f, const Eigen::VectorXd& y0
   dense.r4 = &r4;
   dense.r5 = &r5;
   dense.y_end = &y_new;
-  f(t, y, k1);
+  // the right limit at the start, which may be a kink of the inputs (a rail joint's cusp at t = 0)
+  f(t + breakpointSide(t), y, k1);
   ++stats.evaluations;
   // event location: the witnesses at the last accepted state and at the trial step's end
   const bool locate = events.count > 0;
@@ -229,9 +249,25 @@ IntegrationStats integrateDopri5(const OdeFunction& f, const Eigen::VectorXd& y0
     events.evaluate(t, y, w_old);
     ++stats.witness_evaluations;
   }
-  double h_resume = 0.0;   // the step a cut-back trial step had, resumed after the switch
   int k_out = 1;
   const int n_out = grid.count();
+  double h_resume = 0.0;   // the step a cut-back trial step had, resumed after the switch
+  double carry_to = 0.0;   // > t: the trial is a cut-back step, to be carried across the switch to here
+  // report the output times in (t, to] from an interpolant
+  auto reportOutputs = [&](double to_end, const DopriStep& step) {
+    while (k_out < n_out && grid.at(k_out) <= to_end + 1e-12) {
+      const double to = grid.at(k_out);
+      if (std::fabs(to - to_end) <= 1e-12) {
+        tmp = *step.y_end;
+      } else {
+        step.polynomialAt(to, tmp);
+      }
+      checkFinite(tmp, to);
+      observer(to, tmp);
+      stats.t_final = to;
+      ++k_out;
+    }
+  };
   const double t_end = grid.t_end;
   const double max_evaluations = maxEvaluations(grid);
   while (k_out < n_out) {
@@ -266,7 +302,7 @@ IntegrationStats integrateDopri5(const OdeFunction& f, const Eigen::VectorXd& y0
     // stages 6 and 7 sit at the end of the step: at a breakpoint they take the left
     // limit of the inputs, so no stage sees the other side of a discontinuity
     const double t_new = lands ? stop : t + h;
-    const double t_end_stage = lands && stop < t_end ? std::nextafter(t_new, t) : t_new;
+    const double t_end_stage = lands && stop < t_end ? t_new - std::min(breakpointSide(t_new), 0.5 * h) : t_new;
     tmp = y + h * (a61 * k1 + a62 * k2 + a63 * k3 + a64 * k4 + a65 * k5);
     f(t_end_stage, tmp, k6);
     y_new = y + h * (a71 * k1 + a73 * k3 + a74 * k4 + a75 * k5 + a76 * k6);
@@ -292,47 +328,79 @@ IntegrationStats integrateDopri5(const OdeFunction& f, const Eigen::VectorXd& y0
     r3 = h * k1 - r2;
     r4 = r2 - h * k7 - r3;
     r5 = h * (d1 * k1 + d3 * k3 + d4 * k4 + d5 * k5 + d6 * k6 + d7 * k7);
+    dense.t0 = t;
+    dense.t1 = t_new;
+    dense.h = h;
     bool event_at_end = false;
+    const double carry_target = carry_to;
+    const bool cut_back = carry_target > t_new;
+    carry_to = 0.0;
+    double t_acc = t_new;   // where the step ends if accepted (past t_new when carried across a switch)
     if (locate) {
       events.evaluate(t_end_stage, y_new, w_new);   // where k7 was evaluated (engines may reuse it)
       ++stats.witness_evaluations;
-      if (anySwitched(w_old, w_new)) {
-        dense.t0 = t;
-        dense.t1 = t_new;
-        const double te = locateSwitch(events, dense, w_old, w_new, y_tmp, w_tmp, stats.witness_evaluations);
-        if (te < t_new - events.time_tolerance && te - t > events.time_tolerance) {
-          // take the step again, to end just past the switch: no step straddles it
+      if (anySwitched(w_old, w_new) && !(cut_back && err_norm > 1.0)) {
+        // (a cut-back step that fails the error control is rejected as any step: no second cut)
+        const SwitchBracket s = locateSwitch(events, dense, w_old, w_new, y_tmp, w_tmp, stats.witness_evaluations);
+        const double tol = events.time_tolerance;
+        if (s.b >= t_new - tol) {
+          event_at_end = true;   // the step ends on the far side, within tol of the switch
+        } else if (s.a - t <= tol) {
+          // the switch within tol after the step's start: step over it on the trial's interpolant
+          // (accurate so near its start), so that the trial, taken again from there, has every
+          // stage on the far side; then, as on a breakpoint, the derivative anew
+          dense.t1 = s.b;
+          dense.polynomialAt(s.b, y_tmp);
+          dense.y_end = &y_tmp;
+          reportOutputs(s.b, dense);
+          dense.y_end = &y_new;
+          t = s.b;
+          y = y_tmp;
+          checkFinite(y, t);
+          f(t, y, k1);
+          ++stats.evaluations;
+          events.evaluate(t, y, w_old);
+          ++stats.witness_evaluations;
+          ++stats.events;
+          ++stats.event_restarts;
+          continue;
+        } else {
+          // take the step again to end just before the switch, every stage on the near side;
+          // once accepted it is carried across to just past it (below)
           h_resume = std::max(h_resume, err_norm <= 1.0 ? h : h * std::max(0.2, 0.9 * std::pow(err_norm, -0.2)));
-          h = te - t;
+          h = s.a - t;
+          carry_to = s.b;
           ++stats.event_restarts;
           continue;
         }
-        event_at_end = true;
+      }
+      if (cut_back && err_norm <= 1.0 && !event_at_end) {
+        // the cut-back step, accepted, ends just before the switch: carry it across on its own
+        // polynomial to the bracket's far end (the two lie within tol); the derivative there
+        // is evaluated anew on the far side (below)
+        t_acc = carry_target;
+        dense.t1 = t_acc;
+        dense.polynomialAt(t_acc, y_tmp);
+        y_new.swap(y_tmp);
       }
     }
     if (err_norm <= 1.0) {
-      // report every output time inside (t, t_new]
+      // report every output time inside (t, t_acc]
       bool go_on = true;
-      if (step_observer) {
-        dense.t0 = t;
-        dense.t1 = t_new;
-        go_on = step_observer(dense);
-      }
-      while (k_out < n_out && grid.at(k_out) <= t_new + 1e-12) {
-        const double to = grid.at(k_out);
-        const double th = (to - t) / h;
-        const double th1 = 1.0 - th;
-        tmp = (std::fabs(to - t_new) <= 1e-12) ? y_new
-                                                : Eigen::VectorXd(r1 + th * (r2 + th1 * (r3 + th * (r4 + th1 * r5))));
-        checkFinite(tmp, to);
-        observer(to, tmp);
-        stats.t_final = to;
-        ++k_out;
-      }
-      t = t_new;
+      if (step_observer) go_on = step_observer(dense);
+      reportOutputs(t_acc, dense);
+      const bool carried = t_acc > t_new;
+      t = t_acc;
       y = y_new;
       checkFinite(y, t);
       if (locate) {
+        if (carried) {
+          f(t, y, k7);   // k1 of the next step, on the far side of the switch
+          ++stats.evaluations;
+          events.evaluate(t, y, w_new);
+          ++stats.witness_evaluations;
+          event_at_end = anySwitched(w_old, w_new);
+        }
         w_old.swap(w_new);
         if (event_at_end) ++stats.events;
       }
@@ -353,8 +421,8 @@ IntegrationStats integrateDopri5(const OdeFunction& f, const Eigen::VectorXd& y0
       fac = std::clamp(fac, 0.2, 5.0);
       err_prev = std::max(err_norm, 1e-4);
       if (lands && stop < t_end) {
-        // restart after a breakpoint: the derivative may jump there
-        f(t, y, k1);
+        // restart after a breakpoint: the derivative may jump there (its right limit)
+        f(t + breakpointSide(t), y, k1);
         ++stats.evaluations;
       }
       h *= fac;

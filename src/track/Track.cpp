@@ -51,9 +51,10 @@ std::vector<double> Track::kinkTimes(double t_end) const {
   std::vector<double> times;
   for (const auto& s : sources_) s->appendKinkTimes(t_end, times);
   std::sort(times.begin(), times.end());
-  // one breakpoint for kinks closer than round-off (in-phase rails: left and right together)
+  // one breakpoint for kinks closer than round-off (in-phase rails: left and right together);
+  // well inside the 1e-12 s the integrator evaluates either side of a breakpoint at
   times.erase(std::unique(times.begin(), times.end(),
-                          [](double a, double b) { return b - a <= 1e-12 * std::max(1.0, std::fabs(b)); }),
+                          [](double a, double b) { return b - a <= 1e-13 * std::max(1.0, std::fabs(b)); }),
               times.end());
   return times;
 }

@@ -5,9 +5,9 @@
 // Counters (CPU time of the benchmark's thread, so that the figures mean something on a
 // loaded machine): cpu_s_per_simulated_s, evaluations_per_simulated_s, rejected_share
 // (rejected / all attempted steps), steps_per_simulated_s, events_per_simulated_s (clearance
-// switches located) and event_restarts_per_simulated_s (trial steps cut back to one); the
-// *_events cases run with event location (IntegratorOptions::locate_events = true; the others as
-// by default, without), on the same binary. Run, e.g.:
+// switches located) and event_restarts_per_simulated_s (trial steps cut back to one); every case
+// runs as by default, with event location, except the *_no_events cases
+// (IntegratorOptions::locate_events = false, as before issue 16). Run, e.g.:
 //   build/tests/railcar_benchmarks --benchmark_filter='study_run/closedform' \
 //     --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 // Not part of ctest: speed is measured, never asserted.
@@ -51,7 +51,7 @@ Case studyCase(const std::string& scenario_name, railcar::DampingModel damping, 
 }
 
 void study_run(benchmark::State& state, const std::string& engine_name, const std::string& scenario_name,
-               railcar::DampingModel damping, railcar::TruckType truck, bool locate_events = false) {
+               railcar::DampingModel damping, railcar::TruckType truck, bool locate_events = true) {
   const Case c = studyCase(scenario_name, damping, truck);
   railcar::IntegratorOptions io = railcar::defaultIntegratorOptions(engine_name);
   io.locate_events = locate_events;
@@ -136,12 +136,12 @@ using railcar::TruckType;
       ->MeasureProcessCPUTime()
 
 STUDY_RUNS(closedform, rocking);
-BENCHMARK_CAPTURE(study_run, closedform_rocking_viscous_events, "closedform", "rocking", DampingModel::Viscous,
-                  TruckType::ConstantDamped, true)
+BENCHMARK_CAPTURE(study_run, closedform_rocking_viscous_no_events, "closedform", "rocking", DampingModel::Viscous,
+                  TruckType::ConstantDamped, false)
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime();
-BENCHMARK_CAPTURE(study_run, simbody_rocking_viscous_events, "simbody", "rocking", DampingModel::Viscous,
-                  TruckType::ConstantDamped, true)
+BENCHMARK_CAPTURE(study_run, simbody_rocking_viscous_no_events, "simbody", "rocking", DampingModel::Viscous,
+                  TruckType::ConstantDamped, false)
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime();
 STUDY_RUNS(closedform, bounce);

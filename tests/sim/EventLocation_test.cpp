@@ -71,3 +71,78 @@ TEST(EventLocation, RailJointCuspsAreBreakpoints) {
 
 }  // namespace
 }  // namespace railcar
+
+namespace railcar {
+namespace {
+
+double energyImbalance(const RunResult& r) {
+  const auto& E = r.series.column("energy_kinetic_in_lb");
+  const auto& V = r.series.column("energy_potential_in_lb");
+  const auto& D = r.series.column("energy_dissipated_in_lb");
+  const auto& W = r.series.column("energy_input_work_in_lb");
+  double worst = 0.0;
+  for (std::size_t i = 0; i < E.size(); ++i) worst = std::max(worst, std::fabs(E[i] + V[i] + D[i] - W[i] - E[0] - V[0]));
+  return worst;
+}
+
+/// The energy balance of the rocking run (side bearings, gibs and bottoming switch, 8 rail-joint
+/// cusps per 1.5 s) with event location is at least as good as without. It was 15 times worse
+/// before the breakpoints took each side of the cusps (a stage at a cusp took the rail's rate of
+/// either side at random, and the input work's integrand jumps there).
+TEST(EventLocation, EnergyBalanceOfTheRockingRunIsNoWorseThanWithout) {
+  auto c = test_support::loadShipped("rocking");
+  c.scenario.duration_s = 3.0;
+  double imbalance[2] = {0.0, 0.0};
+  long events = 0;
+  for (bool locate : {false, true}) {
+    auto engine = makeEngine("closedform", c.vehicle, c.scenario);
+    IntegratorOptions io = defaultIntegratorOptions("closedform");
+    io.relative_tolerance = 1e-9;
+    io.absolute_tolerance = 1e-11;
+    io.locate_events = locate;
+    const RunResult r = simulate(*engine, c.scenario, io);
+    imbalance[locate] = energyImbalance(r);
+    if (locate) events = r.events;
+  }
+  EXPECT_GT(events, 0);
+  EXPECT_LE(imbalance[1], imbalance[0]) << "with " << imbalance[1] << ", without " << imbalance[0];
+  EXPECT_LT(imbalance[1], 1e-3);   // in*lb, of about 1e5 dissipated (measured: see docs/numerics.md)
+}
+
+/// Every channel's peaks (maximum and minimum over the output samples, the impulsive contact
+/// forces included) at the engine's default tolerance, with event location, within 0.1% of a
+/// tight run's (relative to the channel's largest magnitude): the criterion the default tolerance
+/// was chosen by (docs/performance.md).
+TEST(EventLocation, DefaultToleranceKeepsEveryPeakWithinAThousandth) {
+  auto c = test_support::loadShipped("rocking");
+  c.scenario.duration_s = 3.0;
+  auto run = [&](double rtol) {
+    auto engine = makeEngine("closedform", c.vehicle, c.scenario);
+    IntegratorOptions io = defaultIntegratorOptions("closedform");
+    if (rtol > 0.0) {
+      io.relative_tolerance = rtol;
+      io.absolute_tolerance = 1e-2 * rtol;
+    }
+    return simulate(*engine, c.scenario, io);
+  };
+  const RunResult tight = run(1e-10), loose = run(0.0);
+  ASSERT_TRUE(defaultIntegratorOptions("closedform").locate_events);
+  ASSERT_GT(loose.events, 0);
+  const auto& names = tight.series.channelNames();
+  int compared = 0;
+  for (const auto& name : names) {
+    const auto& a = tight.series.column(name);
+    const auto& b = loose.series.column(name);
+    const auto [alo, ahi] = std::minmax_element(a.begin(), a.end());
+    const auto [blo, bhi] = std::minmax_element(b.begin(), b.end());
+    const double scale = std::max(std::fabs(*alo), std::fabs(*ahi));
+    if (scale == 0.0) continue;
+    ++compared;
+    EXPECT_LE(std::fabs(*bhi - *ahi), 1e-3 * scale) << name;
+    EXPECT_LE(std::fabs(*blo - *alo), 1e-3 * scale) << name;
+  }
+  EXPECT_GT(compared, 60);
+}
+
+}  // namespace
+}  // namespace railcar
