@@ -25,8 +25,10 @@ EngineInfo closedformEntry() {
   return {"closedform",
           {"closedform", "closedform-corrected"},
           "the paper's equations, docs/model.md",
-          // its cost hardly depends on the tolerance (docs/performance.md)
-          1.0e-7,
+          // the loosest that keeps every channel's peaks within 0.1% of a tight run with event
+          // location, rocking and bounce, every damping model (docs/performance.md "Loosest safe
+          // tolerance"); 1e-4 fails with Coulomb and friction_wedge damping
+          1.0e-5,
           {CarBodyModel::Rigid},
           {{"closedform_variant",
             {variantName(ClosedFormVariant::Paper), variantName(ClosedFormVariant::Corrected)},

@@ -54,7 +54,7 @@ const EngineInfo& engineInfo(const std::string& name);
 /// The registered names joined by `separator` ("closedform, simbody").
 std::string engineNameList(const std::string& separator = ", ");
 
-/// "1e-07 for closedform, 1e-05 for simbody": the default tolerances, for help texts.
+/// "1e-05 for closedform, 1e-05 for simbody": the default tolerances, for help texts.
 std::string defaultToleranceList();
 
 /// The option `key` of whichever engine reads it; throws railcar::Error for an unknown key.

@@ -64,7 +64,7 @@ TEST(PublicApi, ARunIsTheEnginesRun) {
   ASSERT_EQ(api.series.size(), direct.series.size());
   EXPECT_EQ(api.final_state, direct.final_state);
   EXPECT_EQ(summarizeRun(api).dump(), summarizeRun(direct).dump());
-  EXPECT_EQ(integratorOptionsFor(o).relative_tolerance, 1e-7);
+  EXPECT_EQ(integratorOptionsFor(o).relative_tolerance, 1e-5);   // the engine's default
   o.relative_tolerance = 1e-6;
   EXPECT_EQ(integratorOptionsFor(o).absolute_tolerance, 1e-8);
   EXPECT_STREQ(libraryVersion(), RAILCAR_VERSION);

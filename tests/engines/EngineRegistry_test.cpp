@@ -20,7 +20,7 @@ namespace {
 TEST(EngineRegistry, NamesInTableOrder) {
   EXPECT_EQ(engineNames(), (std::vector<std::string>{"closedform", "simbody"}));
   EXPECT_EQ(engineNameList(), "closedform, simbody");
-  EXPECT_EQ(defaultToleranceList(), "1e-07 for closedform, 1e-05 for simbody");
+  EXPECT_EQ(defaultToleranceList(), "1e-05 for closedform, 1e-05 for simbody");
 }
 
 TEST(EngineRegistry, EveryEntryBuildsAnEngineThatAnswersToItsName) {
@@ -40,8 +40,8 @@ TEST(EngineRegistry, EveryEntryBuildsAnEngineThatAnswersToItsName) {
 }
 
 TEST(EngineRegistry, OneDefaultTolerancePerEngineAlsoForItsVariants) {
-  EXPECT_EQ(defaultRelativeTolerance("closedform"), 1e-7);
-  EXPECT_EQ(defaultRelativeTolerance("closedform-corrected"), 1e-7);
+  EXPECT_EQ(defaultRelativeTolerance("closedform"), 1e-5);
+  EXPECT_EQ(defaultRelativeTolerance("closedform-corrected"), 1e-5);
   EXPECT_EQ(defaultRelativeTolerance("simbody"), 1e-5);
   const IntegratorOptions o = defaultIntegratorOptions("simbody");
   EXPECT_EQ(o.relative_tolerance, 1e-5);

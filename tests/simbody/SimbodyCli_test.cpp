@@ -48,7 +48,7 @@ TEST(SimbodyCli, RunWritesTheStandardOutputs) {
   std::ifstream fc(dir / "summary.json");
   const auto jc = nlohmann::json::parse(fc);
   EXPECT_EQ(jc["run"]["engine"], "closedform-corrected");
-  EXPECT_EQ(jc["run"]["rtol"], 1e-7);
+  EXPECT_EQ(jc["run"]["rtol"], 1e-5);   // the closed form's default since issue 16
   std::filesystem::remove_all(dir);
 }
 

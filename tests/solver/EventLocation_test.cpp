@@ -39,16 +39,22 @@ struct BallRun {
   Eigen::VectorXd last;
 };
 
+/// One witness w = x0 - y[0], negative once the position has passed x0 (a clearance's sign
+/// convention: closed while < 0); none unless `locate`.
+EventFunctions positionWitness(bool locate, double x0) {
+  EventFunctions events;
+  if (!locate) return events;
+  events.count = 1;
+  events.evaluate = [x0](double, const Eigen::VectorXd& y, Eigen::VectorXd& w) {
+    w.resize(1);
+    w[0] = x0 - y[0];
+  };
+  return events;
+}
+
 BallRun run(double rtol, bool locate) {
   BallRun r;
-  EventFunctions events;
-  if (locate) {
-    events.count = 1;
-    events.evaluate = [](double, const Eigen::VectorXd& y, Eigen::VectorXd& w) {
-      w.resize(1);
-      w[0] = -y[0];   // < 0 while in flight: the sign convention of a clearance (closed while < 0) mirrored
-    };
-  }
+  const EventFunctions events = positionWitness(locate, 0.0);   // < 0 while in flight
   AdaptiveOptions o;
   o.relative_tolerance = rtol;
   o.absolute_tolerance = rtol;
@@ -144,14 +150,7 @@ TEST(EventLocation, AContinuousClearanceIsLocatedAndConservesEnergy) {
   };
   auto run = [&](bool locate) {
     Run r;
-    EventFunctions events;
-    if (locate) {
-      events.count = 1;
-      events.evaluate = [](double, const Eigen::VectorXd& y, Eigen::VectorXd& w) {
-        w.resize(1);
-        w[0] = c - y[0];   // closed while < 0
-      };
-    }
+    const EventFunctions events = positionWitness(locate, c);
     AdaptiveOptions o;
     o.relative_tolerance = 1e-7;
     o.absolute_tolerance = 1e-9;
