@@ -140,9 +140,7 @@ AnalysisCommands::AnalysisCommands(CLI::App& app) : s_(std::make_unique<State>()
                       "dopri5 relative tolerance (absolute = rtol/100); default: " + defaultToleranceList() +
                           " (docs/performance.md)")
       ->check(checkedNumber(option_bounds::kRtol));
-  s.sweep->add_flag("--event-location,!--no-event-location", s.sw.event_location,
-                    "dopri5: end a step at every clearance switch and rail-input kink (the default); "
-                    "--no-event-location steps over them (docs/numerics.md \"Event location\")");
+  addEventLocationOptions(s.sweep, s.sw.event_location);
   s.sweep->add_option("--direction", s.sw.direction,
                       "up | down | both: run the speeds in order, each continuing from the previous speed's final "
                       "state (rising, falling, or both branches), to show the jump and its hysteresis; default: each "

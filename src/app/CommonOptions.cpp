@@ -133,6 +133,17 @@ std::vector<std::string> parseEngineList(const std::string& text) {
   return out;
 }
 
+void addEventLocationOptions(CLI::App* cmd, bool& locate) {
+  // two flags rather than CLI11's "!--no-..." form, whose help shows the negated default ({false})
+  CLI::Option* on = cmd->add_flag_callback(
+      "--event-location", [&locate] { locate = true; },
+      "dopri5: end a step at every clearance switch (located on the dense output) and at the rail inputs' "
+      "kinks instead of stepping over them; the default (docs/numerics.md \"Event location\")");
+  cmd->add_flag_callback("--no-event-location", [&locate] { locate = false; },
+                         "dopri5: step over the clearance switches and the rail inputs' kinks (as before issue 16)")
+      ->excludes(on);
+}
+
 void addIntegratorOptions(CLI::App* cmd, IntegratorChoice& c) {
   cmd->add_option("--integrator", c.method,
                   "rk4 (fixed step, the paper's RUNG) | dopri5 (adaptive Dormand-Prince 5(4))")
@@ -145,10 +156,7 @@ void addIntegratorOptions(CLI::App* cmd, IntegratorChoice& c) {
                   "dopri5 relative tolerance (absolute = rtol/100 in in, rad); default: " + defaultToleranceList() +
                       " (docs/performance.md)")
       ->check(checkedNumber(option_bounds::kRtol));
-  cmd->add_flag("--event-location,!--no-event-location", c.event_location,
-                "dopri5: end a step at every clearance switch (located on the dense output) and at the "
-                "rail inputs' kinks instead of stepping over them (the default); --no-event-location steps "
-                "over them (docs/numerics.md \"Event location\")");
+  addEventLocationOptions(cmd, c.event_location);
 }
 
 void addSteadyStateOptions(CLI::App* cmd, SteadyStateChoice& c) {

@@ -79,6 +79,8 @@ struct IntegratorChoice {
 };
 
 void addIntegratorOptions(CLI::App* cmd, IntegratorChoice& c);
+/// --event-location (the default) and --no-event-location, setting `locate`.
+void addEventLocationOptions(CLI::App* cmd, bool& locate);
 /// The options for a run of `engine` (its default tolerance unless --rtol is given).
 IntegratorOptions integratorOptions(const IntegratorChoice& c, const std::string& engine);
 

@@ -149,3 +149,29 @@ TEST(Cli, SteadyStateOptionsOutsideTheirRangesAreRefused) {
 
 }  // namespace
 }  // namespace railcar
+
+namespace {
+
+/// Event location is on by default (issue 16); --no-event-location switches it off, and the two
+/// together are refused (docs/cli.md, docs/numerics.md "Event location").
+TEST(Cli, EventLocationIsTheDefaultAndCanBeSwitchedOff) {
+  const auto dir = std::filesystem::temp_directory_path() / ("railcar_cli_events_" + std::to_string(::getpid()));
+  auto locate = [&](const std::string& flag) {
+    const Result r = run("run --engine closedform --duration-s 0.1 --quiet " + flag + " --out " + dir.string());
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    std::ifstream f(dir / "summary.json");
+    const bool on = nlohmann::json::parse(f)["run"]["event_location"].get<bool>();
+    std::filesystem::remove_all(dir);
+    return on;
+  };
+  EXPECT_TRUE(locate(""));
+  EXPECT_TRUE(locate("--event-location"));
+  EXPECT_FALSE(locate("--no-event-location"));
+  const Result both = run("run --engine closedform --duration-s 0.1 --quiet --event-location --no-event-location --out " +
+                          dir.string());
+  EXPECT_NE(both.exit_code, 0);
+  EXPECT_NE(both.err.find("--event-location excludes --no-event-location"), std::string::npos) << both.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "summary.json"));
+}
+
+}  // namespace
