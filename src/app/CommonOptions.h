@@ -75,10 +75,12 @@ struct IntegratorChoice {
   std::string method = "dopri5";
   double step_s = 1.0e-4;
   std::optional<double> rtol;          // empty: the engine's default (defaultRelativeTolerance)
-  bool event_location = false;         // --event-location (docs/numerics.md "Event location")
+  bool event_location = true;          // --event-location / --no-event-location (docs/numerics.md "Event location")
 };
 
 void addIntegratorOptions(CLI::App* cmd, IntegratorChoice& c);
+/// --event-location (the default) and --no-event-location, setting `locate`.
+void addEventLocationOptions(CLI::App* cmd, bool& locate);
 /// The options for a run of `engine` (its default tolerance unless --rtol is given).
 IntegratorOptions integratorOptions(const IntegratorChoice& c, const std::string& engine);
 
