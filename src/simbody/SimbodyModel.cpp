@@ -306,6 +306,7 @@ void SimbodyModel::build(const VehicleParameters& v, const Scenario& scenario, D
     mobod_qu_index_.emplace_back(int(mb.getFirstQIndex(state_)), int(mb.getFirstUIndex(state_)));
   }
   for (const Element* e : elements_) const_cast<Element*>(e)->setFreeConfiguration(state_);
+  shareBodyKinematics(true);
   system_.realize(state_, Stage::Velocity);
   for (int k = 0; k < int(elements_.size()); ++k) {
     const ElementReport r = elements_[k]->report(state_);
@@ -341,9 +342,25 @@ void SimbodyModel::build(const VehicleParameters& v, const Scenario& scenario, D
 
 // ------------------------------------------------------------------ coordinates
 
+void SimbodyModel::shareBodyKinematics(bool on) {
+  for (const Element* e : elements_) const_cast<Element*>(e)->shareKinematics(on ? &kinematics_ : nullptr);
+  kinematics_.invalidate();
+  invalidateEvaluations();
+}
+
+void SimbodyModel::realizeState(Stage stage) {
+  if (stage >= Stage::Velocity && !kinematics_.validFor(state_)) {
+    system_.realize(state_, Stage::Velocity);
+    kinematics_.fill(state_, matter_);   // the one body-kinematics pass the elements share
+  }
+  system_.realize(state_, stage);
+}
+
 void SimbodyModel::setPaperState(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
                                  const Eigen::Ref<const Eigen::VectorXd>& qd) {
   State& s = state_;
+  kinematics_.invalidate();   // the shared body kinematics are those of the old state
+  last_derivative_valid_ = false;
   s.setTime(t);
   // one write of all q and u (the per-mobilizer setters would invalidate the state each time)
   Vector& Qv = s.updQ();
@@ -470,31 +487,34 @@ void SimbodyModel::paperAccelerations(const Eigen::Ref<const Eigen::VectorXd>& q
                                       Eigen::VectorXd& qdd) const {
   const State& s = state_;
   qdd.setZero(n_);
+  // one read of the whole udot (each getOneUDot is a cache look-up of its own)
+  const Vector& udot = s.getUDot();
+  auto ud = [&](const MobilizedBody& mb, int k) { return udot[mobod_qu_index_[mb.getMobilizedBodyIndex()].second + k]; };
+  auto ud3 = [&](const MobilizedBody& mb) { return Vec3(ud(mb, 0), ud(mb, 1), ud(mb, 2)); };
   for (int c = 0; c < nj_; ++c) qdd[kN + c] = segments_.udot(s, c);
   for (std::size_t j = 0; j < freight_more_.size(); ++j) {
-    const MobilizedBody::Translation& f = freight_more_[j];
-    const Vec3 a = toPaper(Vec3(f.getOneUDot(s, 0), f.getOneUDot(s, 1), f.getOneUDot(s, 2)));
+    const Vec3 a = toPaper(ud3(freight_more_[j]));
     for (int k = 0; k < 3; ++k) qdd[freightBase(j) + k] = a[k];
   }
   const Vec3 aC = toPaper(car_.getBodyOriginAcceleration(s));
   for (int k = 0; k < 3; ++k) qdd[X1 + k] = aC[k];
-  storeAngles(Vec3(car_.getOneUDot(s, 0), car_roll_.getOneUDot(s, 0), car_yaw_.getOneUDot(s, 0)), qdd, PSI1);
+  storeAngles(Vec3(ud(car_, 0), ud(car_roll_, 0), ud(car_yaw_, 0)), qdd, PSI1);
+  const bool cached = kinematics_.validFor(s);
   for (int i = 0; i < 2; ++i) {
     const int b = bolsterBase(i);
-    qdd[b] = bolster_[i].getBodyOriginAcceleration(s)[2];
-    const Vec3 th = bolster_[i].getBodyRotation(s).convertRotationToBodyFixedXYZ();
+    const SpatialVec& A = bolster_[i].getBodyAcceleration(s);
+    qdd[b] = A[1][2];
+    const Rotation& R = cached ? kinematics_.X(bolster_[i].getMobilizedBodyIndex()).R() : bolster_[i].getBodyRotation(s);
+    const Vec3 th = R.convertRotationToBodyFixedXYZ();
     const Vec2 cosxy(std::cos(th[0]), std::cos(th[1])), sinxy(std::sin(th[0]), std::sin(th[1]));
     const Vec3 thd = anglesAt(qd, b + 1);
-    storeAngles(Rotation::convertAngAccInParentToBodyXYZDotDot(cosxy, sinxy, 1.0 / cosxy[1], thd,
-                                                               bolster_[i].getBodyAngularAcceleration(s)),
-                qdd, b + 1);
+    storeAngles(Rotation::convertAngAccInParentToBodyXYZDotDot(cosxy, sinxy, 1.0 / cosxy[1], thd, A[0]), qdd, b + 1);
     const int t = truckBase(i);
-    qdd[t] = -truck_x_[i].getOneUDot(s, 0);
-    qdd[t + 1] = truck_z_[i].getOneUDot(s, 0);
-    storeAngles(Vec3(truck_[i].getOneUDot(s, 0), truck_[i].getOneUDot(s, 1), truck_[i].getOneUDot(s, 2)),
-                qdd, t + 2);
+    qdd[t] = -ud(truck_x_[i], 0);
+    qdd[t + 1] = ud(truck_z_[i], 0);
+    storeAngles(ud3(truck_[i]), qdd, t + 2);
   }
-  const Vec3 aF = toPaper(Vec3(freight_.getOneUDot(s, 0), freight_.getOneUDot(s, 1), freight_.getOneUDot(s, 2)));
+  const Vec3 aF = toPaper(ud3(freight_));
   for (int k = 0; k < 3; ++k) qdd[X6 + k] = aF[k];
 }
 
@@ -502,7 +522,7 @@ Eigen::VectorXd SimbodyModel::accelerations(double t, const Eigen::VectorXd& q, 
   ++evaluations_;
   last_derivative_valid_ = false;   // derivative() marks its own point
   setPaperState(t, q, qd);
-  system_.realize(state_, Stage::Acceleration);
+  realizeState(Stage::Acceleration);
   Eigen::VectorXd qdd;
   paperAccelerations(qd, qdd);
   return qdd;
@@ -561,17 +581,31 @@ Eigen::VectorXd SimbodyModel::stateAtRest(const Eigen::VectorXd& q) const {
 
 // The stick-slip wedges' Z from y's tail (absent: 0, the unloaded bristles; docs/damping.md).
 void SimbodyModel::setZ(const Eigen::VectorXd& y) {
+  last_derivative_valid_ = false;   // the state no longer holds the last derivative's point
   const int nz = state_.getNZ();
   for (int i = 0; i < nz; ++i) state_.updZ()[i] = y.size() > 2 * n_ + 2 + i ? y[2 * n_ + 2 + i] : 0.0;
 }
 
+namespace {
+bool samePoint(double t, const Eigen::VectorXd& y, double t0, const Eigen::VectorXd& y0) {
+  return t == t0 && y.size() == y0.size() && (y.array() == y0.array()).all();
+}
+}  // namespace
+
+bool SimbodyModel::atLastDerivative(double t, const Eigen::VectorXd& y) const {
+  return last_derivative_valid_ && samePoint(t, y, last_derivative_t_, last_derivative_y_);
+}
+
+void SimbodyModel::invalidateEvaluations() {
+  last_derivative_valid_ = false;
+  channel_cache_valid_ = false;
+}
+
 void SimbodyModel::witnesses(double t, const Eigen::VectorXd& y, Eigen::VectorXd& w) {
-  const bool last = last_derivative_valid_ && t == last_derivative_t_ && y.size() == last_derivative_y_.size() &&
-                    (y.array() == last_derivative_y_.array()).all();
-  if (!last) {   // the forces at (t, y): the elements' deflections (to Dynamics, no accelerations)
+  if (!atLastDerivative(t, y)) {   // the forces at (t, y): the elements' deflections (to Dynamics, no accelerations)
     setZ(y);
     setPaperState(t, y.head(n_), y.segment(n_, n_));
-    system_.realize(state_, Stage::Dynamics);
+    realizeState(Stage::Dynamics);
     last_derivative_valid_ = false;   // the elements' reports are no longer the last derivative's
   }
   w.resize(numWitnesses());
@@ -585,8 +619,9 @@ void SimbodyModel::derivative(double t, const Eigen::VectorXd& y, Eigen::VectorX
   const Eigen::VectorXd q = y.head(n_), qd = y.segment(n_, n_);
   setZ(y);
   const Eigen::VectorXd qdd = accelerations(t, q, qd);
-  last_derivative_t_ = t;   // the elements' reports are at (t, y) now (witnesses())
+  last_derivative_t_ = t;   // the elements' reports are at (t, y) now (witnesses(), channels())
   last_derivative_y_ = y;
+  last_derivative_qdd_ = qdd;
   last_derivative_valid_ = true;
   ydot.resize(stateSize());
   ydot.head(n_) = qd;
@@ -631,6 +666,7 @@ Eigen::VectorXd SimbodyModel::accelerationsAt(const Eigen::VectorXd& q, const Ei
 
 void SimbodyModel::setForceGroupEnabled(const std::string& name, bool enabled) {
   const ForceGroup group = parseForceGroup(name);   // throws for an unknown name
+  invalidateEvaluations();                           // the forces of the same state differ now
   auto set = [&](const Force& f) {
     if (enabled) f.enable(state_);
     else f.disable(state_);
@@ -668,10 +704,46 @@ void SimbodyModel::setForceGroupEnabled(const std::string& name, bool enabled) {
   system_.realize(state_, Stage::Instance);   // enabling forces invalidates Instance
 }
 
+// The channels reuse the realization of the last derivative() (docs/performance.md "Simbody
+// engine"): an integrator's step ends where its last stage was evaluated, and the run samples
+// the step's midpoint before its end. So when channels are asked at another point while the
+// state still holds the last derivative's realization, that point's channels are kept first,
+// and a later call at that point returns them without realizing again. The values are those
+// a new realization would give, bit for bit (the same state, the same code).
 void SimbodyModel::channels(double t, const Eigen::VectorXd& y, std::vector<double>& out) {
-  const Eigen::VectorXd q = y.head(n_), qd = y.segment(n_, n_);
+  if (channel_cache_valid_ && samePoint(t, y, channel_cache_t_, channel_cache_y_)) {
+    out = channel_cache_values_;
+    return;
+  }
+  if (atLastDerivative(t, y)) {   // realized here already
+    channelsOfRealizedState(t, y, last_derivative_qdd_, out);
+    return;
+  }
+  if (last_derivative_valid_) {   // keep the last derivative's channels before realizing anew
+    channelsOfRealizedState(last_derivative_t_, last_derivative_y_, last_derivative_qdd_, channel_cache_values_);
+    channel_cache_t_ = last_derivative_t_;
+    channel_cache_y_ = last_derivative_y_;
+    channel_cache_valid_ = true;
+  }
   setZ(y);
-  const Eigen::VectorXd qdd = accelerations(t, q, qd);
+  const Eigen::VectorXd qdd = accelerations(t, y.head(n_), y.segment(n_, n_));
+  channelsOfRealizedState(t, y, qdd, out);
+}
+
+Vec3 SimbodyModel::stationAccelerationInGround(const MobilizedBody& b, const Vec3& station) const {
+  const MobilizedBodyIndex i = b.getMobilizedBodyIndex();
+  if (!kinematics_.validFor(state_) || !kinematics_.uses(i)) return b.findStationAccelerationInGround(state_, station);
+  // MobilizedBody::findStationAccelerationInGround's expression, with the pose and velocity
+  // of the shared kinematics pass (one look-up instead of four)
+  const SpatialVec& A = b.getBodyAcceleration(state_);
+  const Vec3& w = kinematics_.V(i)[0];
+  const Vec3 r = kinematics_.X(i).R() * station;
+  return A[1] + A[0] % r + w % (w % r);
+}
+
+void SimbodyModel::channelsOfRealizedState(double t, const Eigen::VectorXd& y, const Eigen::VectorXd& qdd,
+                                           std::vector<double>& out) {
+  const auto q = y.head(n_);
   channels::ChannelInputs in;
   for (int i = 0; i < kN; ++i) in.q[i] = q[i];
   for (int c = 0; c < channels::kChannelElements; ++c) {
@@ -688,7 +760,7 @@ void SimbodyModel::channels(double t, const Eigen::VectorXd& y, std::vector<doub
   // T5000 points: vertical (z) at the ends, lateral (paper x) at roof and floor, exact
   for (int k = 0; k < 6; ++k) {
     const MobilizedBody& body = carBodySegment(layout_.segmentAt(t5000_points_[k][1]));   // its segment
-    const Vec3 a = toPaper(body.findStationAccelerationInGround(state_, t5000_points_[k]));
+    const Vec3 a = toPaper(stationAccelerationInGround(body, t5000_points_[k]));
     in.t5000_accel_in_per_s2[k] = k < 2 ? a[2] : a[0];
   }
   Vec3 a_cg = toPaper(car_.getBodyOriginAcceleration(state_));

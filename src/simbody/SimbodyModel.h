@@ -33,6 +33,7 @@
 #include "scenario/Scenario.h"
 #include "sim/Engine.h"
 #include "simbody/CarBody.h"
+#include "simbody/forces/BodyKinematics.h"
 #include "simbody/forces/Element.h"
 
 namespace railcar::simbody {
@@ -92,8 +93,14 @@ class SimbodyModel : public Engine {
   /// Sets (t, q, qd), realizes to Acceleration. Returns the paper accelerations.
   Eigen::VectorXd accelerations(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd);
   /// Inputs held at `inputs` (zero rates) until unfreezeInputs().
-  void freezeInputs(const RailInputs& inputs) { inputs_->freeze(inputs); }
-  void unfreezeInputs() { inputs_->unfreeze(); }
+  void freezeInputs(const RailInputs& inputs) {
+    inputs_->freeze(inputs);
+    invalidateEvaluations();
+  }
+  void unfreezeInputs() {
+    inputs_->unfreeze();
+    invalidateEvaluations();
+  }
 
   /// Energies of the working state (realized to Dynamics): E (Simbody's exact kinetic
   /// energy), V = springs + gravity relative to the free-length positions.
@@ -109,10 +116,16 @@ class SimbodyModel : public Engine {
   /// The deflection report named `name` from the last force evaluation (throws if unknown).
   const DeflectionReport& deflection(const std::string& name) const;
   double freeLengthGap_in() const { return gap_in_; }
+  /// Whether the elements read the bodies from the one kinematics pass per evaluation
+  /// (forces/BodyKinematics.h; on by default) or each from Simbody (tests compare the two).
+  void shareBodyKinematics(bool on);
   double verticalWedgeDamping_lb_s_per_in() const { return c_vertical_; }
 
  private:
   void build(const VehicleParameters& v, const Scenario& scenario, DampingModel damping);
+  /// Realizes the working state to `stage`, with the elements' shared body-kinematics pass
+  /// (forces/BodyKinematics.h) at Stage::Velocity.
+  void realizeState(SimTK::Stage stage);
   template <class E, class... Args>
   E* add(Args&&... args);
 
@@ -135,6 +148,7 @@ class SimbodyModel : public Engine {
   int nj_ = 0;                          // joint coordinates of a flexible car body (after the 27)
   int freightBase(std::size_t j) const { return kN + nj_ + 3 * static_cast<int>(j); }   // element j + 2
   SimTK::State state_;
+  BodyKinematics kinematics_;   // one read of the bodies per evaluation, shared by the elements
   std::shared_ptr<InputSource> inputs_;
   std::vector<const Element*> elements_;
   std::vector<SimTK::Force> element_forces_;   // the Force handle of each element, same order
@@ -143,7 +157,22 @@ class SimbodyModel : public Engine {
   std::vector<std::pair<int, int>> witness_deflections_;   // (element, deflection) of each witness
   double last_derivative_t_ = 0.0;                      // the point of the last derivative()
   Eigen::VectorXd last_derivative_y_;
-  bool last_derivative_valid_ = false;
+  Eigen::VectorXd last_derivative_qdd_;                 // its paper accelerations
+  bool last_derivative_valid_ = false;                  // the state holds its realization
+  bool atLastDerivative(double t, const Eigen::VectorXd& y) const;
+  // the channels of the last derivative's point, kept when a channels() call at another point
+  // realized the state anew (channels())
+  bool channel_cache_valid_ = false;
+  double channel_cache_t_ = 0.0;
+  Eigen::VectorXd channel_cache_y_;
+  std::vector<double> channel_cache_values_;
+  /// Forgets the realization and the kept channels (the forces of a state changed).
+  void invalidateEvaluations();
+  /// The channels at (t, y) from the working state, realized there to Acceleration.
+  void channelsOfRealizedState(double t, const Eigen::VectorXd& y, const Eigen::VectorXd& qdd,
+                               std::vector<double>& out);
+  /// A body station's acceleration in ground (the state realized to Acceleration).
+  SimTK::Vec3 stationAccelerationInGround(const SimTK::MobilizedBody& b, const SimTK::Vec3& station) const;
   std::vector<std::pair<int, int>> mobod_qu_index_;   // first q and u index of each mobilized body
   /// (element, deflection) of each element the standard channels read (channelElementNames()).
   struct ChannelElementSource {

@@ -21,7 +21,8 @@ class BolsterTruckAngularSpring : public Element {
   BolsterTruckAngularSpring(const std::string& name, const SimTK::MobilizedBody& bolster,
                             const SimTK::MobilizedBody& truck, Axis axis,
                             double stiffness_in_lb_per_rad)
-      : Element(name), B_(bolster), T_(truck), axis_(axis), k_(stiffness_in_lb_per_rad) {
+      : Element(name), B_(bolster), T_(truck), iB_(bolster.getMobilizedBodyIndex()),
+        iT_(truck.getMobilizedBodyIndex()), axis_(axis), k_(stiffness_in_lb_per_rad) {
     requireNonNegative(axis == Axis::Yaw ? "suspension.yaw_stiffness_in_lb_per_rad"
                                          : "suspension.pitch_stiffness_in_lb_per_rad",
                        k_);
@@ -30,8 +31,9 @@ class BolsterTruckAngularSpring : public Element {
  protected:
   void evaluate(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>* forces,
                 ElementReport& out) const override {
-    const SimTK::Rotation& R_GT = T_.getBodyRotation(s);
-    const SimTK::Rotation R_TB = ~R_GT * B_.getBodyRotation(s);
+    const bool cached = shared_ && shared_->validFor(s);   // then realized to Velocity
+    const SimTK::Rotation& R_GT = cached ? shared_->X(iT_).R() : T_.getBodyRotation(s);
+    const SimTK::Rotation R_TB = ~R_GT * (cached ? shared_->X(iB_).R() : B_.getBodyRotation(s));
     const SimTK::Vec3 theta = R_TB.convertRotationToBodyFixedXYZ();
     const int c = axis_ == Axis::Pitch ? 0 : 2;
     const double sgn = axis_ == Axis::Pitch ? 1.0 : -1.0;
@@ -39,22 +41,33 @@ class BolsterTruckAngularSpring : public Element {
     const SimTK::Vec3 n_T = sgn * (~N[c]);   // dg/dw_rel, in T
     DeflectionReport& d = slot(out, 0, name());
     d.g = sgn * theta[c];
-    if (s.getSystemStage() >= SimTK::Stage::Velocity) {
+    if (cached || s.getSystemStage() >= SimTK::Stage::Velocity) {
       const SimTK::Vec3 w_rel_T =
-          ~R_GT * (B_.getBodyAngularVelocity(s) - T_.getBodyAngularVelocity(s));
+          cached ? ~R_GT * (shared_->V(iB_)[0] - shared_->V(iT_)[0])
+                 : ~R_GT * (B_.getBodyAngularVelocity(s) - T_.getBodyAngularVelocity(s));
       d.gdot = ~n_T * w_rel_T;
     }
     d.spring_force = k_ * d.g;
     out.potential_energy_in_lb = 0.5 * k_ * d.g * d.g;
     if (forces) {
       const SimTK::Vec3 tau_B = -d.spring_force * (R_GT * n_T);
-      B_.applyBodyTorque(s, tau_B, *forces);
-      T_.applyBodyTorque(s, -tau_B, *forces);
+      (*forces)[iB_][0] += tau_B;   // MobilizedBody::applyBodyTorque, without its look-ups
+      (*forces)[iT_][0] -= tau_B;
     }
+  }
+
+ public:
+  void shareKinematics(BodyKinematics* k) override {
+    shared_ = k;
+    if (!k) return;
+    k->use(iB_);
+    k->use(iT_);
   }
 
  private:
   SimTK::MobilizedBody B_, T_;
+  SimTK::MobilizedBodyIndex iB_, iT_;
+  BodyKinematics* shared_ = nullptr;
   Axis axis_;
   double k_;
 };

@@ -46,6 +46,9 @@ class CenterPlate : public Element {
   void setFreeConfiguration(const SimTK::State& s) override {
     for (auto& p : springs_) p.setFreeConfiguration(s);
   }
+  void shareKinematics(BodyKinematics* k) override {
+    for (auto& p : springs_) p.share(k);
+  }
 
  protected:
   void evaluate(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>* forces,

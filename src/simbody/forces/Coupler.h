@@ -28,6 +28,7 @@ class Coupler : public Element {
                       SimTK::UnitVec3(0, 1, 0));
   }
   void setFreeConfiguration(const SimTK::State& s) override { pair_.setFreeConfiguration(s); }
+  void shareKinematics(BodyKinematics* k) override { pair_.share(k); }
 
  protected:
   void evaluate(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>* forces,

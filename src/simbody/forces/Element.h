@@ -22,6 +22,7 @@
 #include "core/Error.h"
 #include "scenario/Scenario.h"
 #include "scenario/TrackInput.h"
+#include "simbody/forces/BodyKinematics.h"
 
 namespace railcar::simbody {
 
@@ -88,6 +89,10 @@ class Element : public SimTK::Force::Custom::Implementation {
   /// Called once with the free-length configuration (all q = 0, Stage::Position), where
   /// every deflection is measured from.
   virtual void setFreeConfiguration(const SimTK::State&) {}
+
+  /// Reads the bodies' poses and velocities from the engine's one pass per evaluation
+  /// (BodyKinematics.h) whenever it holds the evaluated state; null: from Simbody.
+  virtual void shareKinematics(BodyKinematics*) {}
 
   /// Results of the last calcForce().
   const ElementReport& last() const { return last_; }

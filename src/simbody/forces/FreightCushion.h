@@ -42,6 +42,9 @@ class FreightCushion : public Element {
   void setFreeConfiguration(const SimTK::State& s) override {
     for (auto& p : pairs_) p.setFreeConfiguration(s);
   }
+  void shareKinematics(BodyKinematics* k) override {
+    for (auto& p : pairs_) p.share(k);
+  }
 
  protected:
   void evaluate(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>* forces,

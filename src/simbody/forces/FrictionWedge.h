@@ -29,6 +29,7 @@ class FrictionWedge : public Element {
     requirePositive("damping.coulomb_regularization_velocity_in_per_s", v_eps_);
   }
   void setFreeConfiguration(const SimTK::State& s) override { pair_.setFreeConfiguration(s); }
+  void shareKinematics(BodyKinematics* k) override { pair_.share(k); }
 
   /// The law alone (for tests): force along g at rate gdot.
   double force(double gdot) const {

@@ -24,6 +24,7 @@ class LateralSuspensionSpring : public Element {
     requireNonNegative("suspension.lateral_stiffness_lb_per_in", k_);
   }
   void setFreeConfiguration(const SimTK::State& s) override { pair_.setFreeConfiguration(s); }
+  void shareKinematics(BodyKinematics* k) override { pair_.share(k); }
 
  protected:
   void evaluate(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>* forces,

@@ -12,6 +12,7 @@ namespace railcar::simbody {
 class PointClearance : public Element {
  public:
   void setFreeConfiguration(const SimTK::State& s) override { pair_.setFreeConfiguration(s); }
+  void shareKinematics(BodyKinematics* k) override { pair_.share(k); }
 
  protected:
   PointClearance(const std::string& name, double clearance_in, double stiffness_lb_per_in)

@@ -9,7 +9,11 @@
 // configuration (all q = 0), so g = 0 there. A force F along g (F > 0: tension, pulling B
 // toward A) is applied as -F d at pB, +F d at pA and, when d turns with D, the couple
 // -F (d x (pB - pA)) on D; then the power of the applied forces is exactly -F gdot.
+// With share(), the bodies' poses and velocities come from the engine's one kinematics pass
+// per evaluation (BodyKinematics.h) instead of Simbody's cache: the same values.
 #include <Simbody.h>
+
+#include "simbody/forces/BodyKinematics.h"
 
 namespace railcar::simbody {
 
@@ -29,12 +33,21 @@ class PointPair {
   PointPair(const SimTK::MobilizedBody& A, const SimTK::Vec3& pA_in_A,
             const SimTK::MobilizedBody& B, const SimTK::Vec3& pB_in_B,
             const SimTK::MobilizedBody& D, const SimTK::UnitVec3& d_in_D)
-      : A_(A), B_(B), D_(D), pA_(pA_in_A), pB_(pB_in_B), d_(d_in_D) {
-    const auto iD = D.getMobilizedBodyIndex();
-    d_on_ = iD == SimTK::GroundIndex                ? On::Ground
-            : iD == A.getMobilizedBodyIndex()       ? On::A
-            : iD == B.getMobilizedBodyIndex()       ? On::B
-                                                    : On::Other;
+      : A_(A), B_(B), D_(D), pA_(pA_in_A), pB_(pB_in_B), d_(d_in_D),
+        iA_(A.getMobilizedBodyIndex()), iB_(B.getMobilizedBodyIndex()), iD_(D.getMobilizedBodyIndex()) {
+    d_on_ = iD_ == SimTK::GroundIndex ? On::Ground
+            : iD_ == iA_              ? On::A
+            : iD_ == iB_              ? On::B
+                                      : On::Other;
+  }
+
+  /// Reads the bodies from `k` whenever it holds the evaluated state (BodyKinematics.h).
+  void share(BodyKinematics* k) {
+    shared_ = k;
+    if (!k) return;
+    k->use(iA_);
+    k->use(iB_);
+    k->use(iD_);
   }
 
   /// Sets g_free from `state` (realized to Position), which must be the free-length
@@ -47,8 +60,9 @@ class PointPair {
 
   Kinematics kinematics(const SimTK::State& s) const {
     Kinematics k;
-    const SimTK::Transform& XA = A_.getBodyTransform(s);
-    const SimTK::Transform& XB = B_.getBodyTransform(s);
+    const bool cached = shared_ && shared_->validFor(s);   // then realized to Velocity
+    const SimTK::Transform& XA = cached ? shared_->X(iA_) : A_.getBodyTransform(s);
+    const SimTK::Transform& XB = cached ? shared_->X(iB_) : B_.getBodyTransform(s);
     k.armA = XA.R() * pA_;
     k.armB = XB.R() * pB_;
     k.r = (XB.p() + k.armB) - (XA.p() + k.armA);
@@ -56,16 +70,19 @@ class PointPair {
       case On::Ground: k.d = SimTK::Vec3(d_); break;
       case On::A: k.d = XA.R() * SimTK::Vec3(d_); break;
       case On::B: k.d = XB.R() * SimTK::Vec3(d_); break;
-      case On::Other: k.d = D_.getBodyRotation(s) * SimTK::Vec3(d_); break;
+      case On::Other: k.d = (cached ? shared_->X(iD_).R() : D_.getBodyRotation(s)) * SimTK::Vec3(d_); break;
     }
     k.g = ~k.d * k.r - g_free_;
-    if (s.getSystemStage() >= SimTK::Stage::Velocity) {
-      const SimTK::SpatialVec& VA = A_.getBodyVelocity(s);
-      const SimTK::SpatialVec& VB = B_.getBodyVelocity(s);
+    if (cached || s.getSystemStage() >= SimTK::Stage::Velocity) {
+      const SimTK::SpatialVec& VA = cached ? shared_->V(iA_) : A_.getBodyVelocity(s);
+      const SimTK::SpatialVec& VB = cached ? shared_->V(iB_) : B_.getBodyVelocity(s);
       const SimTK::Vec3 dv = (VB[1] + VB[0] % k.armB) - (VA[1] + VA[0] % k.armA);
       k.gdot = ~k.d * dv;
       if (d_on_ != On::Ground) {
-        const SimTK::Vec3& wD = d_on_ == On::A ? VA[0] : d_on_ == On::B ? VB[0] : D_.getBodyAngularVelocity(s);
+        const SimTK::Vec3& wD = d_on_ == On::A   ? VA[0]
+                                : d_on_ == On::B ? VB[0]
+                                : cached         ? shared_->V(iD_)[0]
+                                                 : D_.getBodyAngularVelocity(s);
         k.gdot += ~(wD % k.d) * k.r;
       }
     }
@@ -75,10 +92,10 @@ class PointPair {
   /// Applies a force F along g (see the header comment) for the kinematics `k` of `s`.
   void apply(const Kinematics& k, double F, SimTK::Vector_<SimTK::SpatialVec>& forces) const {
     const SimTK::Vec3 fB = -F * k.d;
-    forces[B_.getMobilizedBodyIndex()] += SimTK::SpatialVec(k.armB % fB, fB);
-    forces[A_.getMobilizedBodyIndex()] += SimTK::SpatialVec(k.armA % (-fB), -fB);
+    forces[iB_] += SimTK::SpatialVec(k.armB % fB, fB);
+    forces[iA_] += SimTK::SpatialVec(k.armA % (-fB), -fB);
     if (d_on_ != On::Ground)
-      forces[D_.getMobilizedBodyIndex()][0] += -F * (k.d % k.r);
+      forces[iD_][0] += -F * (k.d % k.r);
   }
 
   // Convenience forms (tests, tools).
@@ -93,8 +110,10 @@ class PointPair {
   SimTK::MobilizedBody A_, B_, D_;
   SimTK::Vec3 pA_, pB_;
   SimTK::UnitVec3 d_;
+  SimTK::MobilizedBodyIndex iA_, iB_, iD_;
   On d_on_ = On::Ground;
   double g_free_ = 0.0;
+  BodyKinematics* shared_ = nullptr;
 };
 
 }  // namespace railcar::simbody

@@ -46,6 +46,7 @@ class StickSlipWedge : public Element {
     requireNonNegative("downstroke friction per compression (lb/in)", lim_.down_lb_per_in);
   }
   void setFreeConfiguration(const SimTK::State& s) override { pair_.setFreeConfiguration(s); }
+  void shareKinematics(BodyKinematics* k) override { pair_.share(k); }
 
   void realizeTopology(SimTK::State& s) const override {
     z_index_ = forces_.allocateZ(s, SimTK::Vector(1, 0.0));

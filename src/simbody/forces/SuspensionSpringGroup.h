@@ -53,6 +53,10 @@ class SuspensionSpringGroup : public Element {
     for (auto& p : springs_) p.setFreeConfiguration(s);
     bottom_.setFreeConfiguration(s);
   }
+  void shareKinematics(BodyKinematics* k) override {
+    for (auto& p : springs_) p.share(k);
+    bottom_.share(k);
+  }
   double travelToSolid_in() const { return tl_; }
 
  protected:

@@ -43,6 +43,7 @@ class TrackSpring : public Element {
     pair_ = PointPair(ground, contact_free_in_ground, truck, contact_on_truck, ground, d);
   }
   void setFreeConfiguration(const SimTK::State& s) override { pair_.setFreeConfiguration(s); }
+  void shareKinematics(BodyKinematics* k) override { pair_.share(k); }
 
   /// Rail displacement along d and its rate at time t.
   void railDisplacement(double t, double& w, double& wdot) const {
