@@ -19,6 +19,7 @@
 #include "simbody/forces/Coupler.h"
 #include "simbody/forces/FreightCushion.h"
 #include "simbody/forces/FrictionWedge.h"
+#include "simbody/forces/Gravity.h"
 #include "simbody/forces/StickSlipWedge.h"
 #include "simbody/forces/GibClearance.h"
 #include "simbody/forces/LateralSuspensionSpring.h"
@@ -101,7 +102,9 @@ int SimbodyModel::numBodies() const {
 void SimbodyModel::build(const VehicleParameters& v, const Scenario& scenario, DampingModel damping) {
   gravity_in_per_s2_ = v.gravity_in_per_s2;
   RAILCAR_CHECK(v.gravity_in_per_s2 > 0.0, "simbody", "gravity_in_per_s2 must be > 0");
-  gravity_ = Force::UniformGravity(forces_, matter_, Vec3(0, 0, -v.gravity_in_per_s2));
+  // as Force::UniformGravity, with the shared body kinematics (forces/Gravity.h)
+  gravity_impl_ = new Gravity(matter_, Vec3(0, 0, -v.gravity_in_per_s2));
+  gravity_ = Force::Custom(forces_, gravity_impl_);   // the force subsystem takes ownership
 
   // ---- geometry: heights above the rail top at the free length (docs/simbody.md)
   const double r1 = v.carbody.cg_above_centerplate_in, r2 = v.bolster.centerplate_above_cg_in;
@@ -344,6 +347,7 @@ void SimbodyModel::build(const VehicleParameters& v, const Scenario& scenario, D
 
 void SimbodyModel::shareBodyKinematics(bool on) {
   for (const Element* e : elements_) const_cast<Element*>(e)->shareKinematics(on ? &kinematics_ : nullptr);
+  gravity_impl_->setBodies(on ? &kinematics_ : nullptr);
   kinematics_.invalidate();
   invalidateEvaluations();
 }

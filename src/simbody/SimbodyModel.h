@@ -40,6 +40,8 @@ namespace railcar::simbody {
 
 constexpr int kN = 27;
 
+class Gravity;   // forces/Gravity.h
+
 struct SimbodyOptions {
   DampingModel damping;      // overrides the vehicle file's damping.model
 };
@@ -153,6 +155,7 @@ class SimbodyModel : public Engine {
   std::vector<const Element*> elements_;
   std::vector<SimTK::Force> element_forces_;   // the Force handle of each element, same order
   SimTK::Force gravity_;
+  Gravity* gravity_impl_ = nullptr;   // owned by forces_
   std::unordered_map<std::string, std::pair<int, int>> deflection_index_;
   std::vector<std::pair<int, int>> witness_deflections_;   // (element, deflection) of each witness
   double last_derivative_t_ = 0.0;                      // the point of the last derivative()

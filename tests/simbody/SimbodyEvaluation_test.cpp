@@ -7,6 +7,7 @@
 
 #include "sim/Simulation.h"
 #include "simbody/SimbodyModel.h"
+#include "simbody/forces/Gravity.h"
 #include "support/ShippedModels.h"
 
 namespace railcar::simbody {
@@ -126,6 +127,44 @@ TEST(SimbodyEvaluation, KeptChannelsAreDroppedWhenTheForcesChange) {
   fresh.channels(p.t, p.y, frozen_expected);
   EXPECT_EQ(frozen, frozen_expected);
   EXPECT_NE(frozen, with_gravity);
+}
+
+TEST(SimbodyEvaluation, GravityEqualsSimbodysUniformGravityBitForBit) {
+  // a body with its mass center off the origin, a massless link and a point mass, turned
+  using namespace SimTK;
+  MultibodySystem system;
+  SimbodyMatterSubsystem matter(system);
+  GeneralForceSubsystem forces(system);
+  const Vec3 g(0.3, -0.2, -386.4);
+  MobilizedBody::Gimbal a(matter.updGround(), Transform(Vec3(1, 2, 3)),
+                          Body::Rigid(MassProperties(7.5, Vec3(0.4, -1.1, 2.5),
+                                                     Inertia(3, 4, 5).shiftFromMassCenter(Vec3(0.4, -1.1, 2.5), 7.5))),
+                          Transform());
+  MobilizedBody::Pin link(a, Transform(Vec3(0, 0, -2)), Body::Massless(), Transform());
+  MobilizedBody::Translation p(link, Transform(Vec3(1, 0, 0)), Body::Rigid(MassProperties(2.25, Vec3(0), Inertia(0))),
+                               Transform());
+  const Force::UniformGravity simbody(forces, matter, g);
+  auto* ours_impl = new Gravity(matter, g);
+  const Force::Custom ours(forces, ours_impl);
+  system.realizeTopology();
+  ours_impl->setBodies(nullptr);
+  State s = system.getDefaultState();
+  for (int i = 0; i < s.getNQ(); ++i) s.updQ()[i] = 0.1 * (i + 1) - 0.35;
+  system.realize(s, Stage::Velocity);
+  Vector_<SpatialVec> fa(matter.getNumBodies(), SpatialVec(Vec3(0), Vec3(0))), fb = fa;
+  Vector_<Vec3> particles;
+  Vector mobility(s.getNU(), 0.0);
+  simbody.calcForceContribution(s, fa, particles, mobility);
+  ours.calcForceContribution(s, fb, particles, mobility);
+  for (int i = 0; i < matter.getNumBodies(); ++i) {
+    if (matter.getMobilizedBody(MobilizedBodyIndex(i)).getBody().getDefaultRigidBodyMassProperties().getMass() == 0.0)
+      continue;   // ours adds nothing there, UniformGravity adds zeros
+    for (int k = 0; k < 2; ++k)
+      for (int j = 0; j < 3; ++j) EXPECT_EQ(fa[i][k][j], fb[i][k][j]) << "body " << i;
+  }
+  EXPECT_NE(fb[1][0][0], 0.0);   // the off-center mass gives a moment
+  EXPECT_NEAR(ours.calcPotentialEnergyContribution(s), simbody.calcPotentialEnergyContribution(s),
+              1e-12 * std::fabs(simbody.calcPotentialEnergyContribution(s)));
 }
 
 }  // namespace
