@@ -3,6 +3,8 @@
 // reuse the realization of the last derivative. Both must give exactly the values of the
 // plain evaluation (bit for bit), for every damping model, and must not outlive a change of
 // the forces.
+#include <string>
+
 #include <gtest/gtest.h>
 
 #include "sim/Simulation.h"
@@ -95,7 +97,12 @@ TEST_P(EachDamping, ChannelsAtTheLastDerivativeReuseItsRealizationBitForBit) {
 }
 
 INSTANTIATE_TEST_SUITE_P(SimbodyEvaluation, EachDamping,
-                         ::testing::Values(DampingModel::Viscous, DampingModel::Coulomb, DampingModel::FrictionWedge));
+                         ::testing::Values(DampingModel::Viscous, DampingModel::Coulomb, DampingModel::FrictionWedge),
+                         [](const ::testing::TestParamInfo<DampingModel>& info) {
+                           return std::string(info.param == DampingModel::Viscous   ? "viscous"
+                                              : info.param == DampingModel::Coulomb ? "coulomb"
+                                                                                    : "stick_slip");
+                         });
 
 TEST(SimbodyEvaluation, KeptChannelsAreDroppedWhenTheForcesChange) {
   const auto c = rocking(DampingModel::Viscous);
