@@ -1,5 +1,5 @@
-# The Python module `import railcar` (docs/python.md): pybind11 bindings of railcar_core
-# (python/src/) and the pure-Python package (python/railcar/: the API, railcar.study on Dask).
+# The Python module `import railcar` (docs/python.md): pybind11 bindings of the public library
+# (python/src/: include/railcar/ only, linked to railcar::railcar, nothing of the command line) and the pure-Python package (python/railcar/: the API, railcar.study on Dask).
 # Built when pybind11 is found (Debian pybind11-dev / python3-pybind11); the package is
 # assembled in BUILD/python/railcar, so `PYTHONPATH=BUILD/python python3 -c 'import railcar'`
 # works from the build tree. Tests: python/tests/ with pytest (Debian python3-pytest), from ctest.
@@ -14,11 +14,11 @@ if(NOT pybind11_FOUND OR NOT Python3_FOUND)
   return()
 endif()
 
-# The module is a shared object: the static libraries it links (railcar_library, railcar_app)
-# are built position independent (top-level CMakeLists.txt).
+# The module is a shared object: the static library it links (railcar_library) is built position
+# independent (top-level CMakeLists.txt).
 file(GLOB RAILCAR_PY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 pybind11_add_module(_railcar NO_EXTRAS ${RAILCAR_PY_SOURCES})
-target_link_libraries(_railcar PRIVATE railcar_core)
+target_link_libraries(_railcar PRIVATE railcar::railcar)
 target_include_directories(_railcar PRIVATE ${PROJECT_SOURCE_DIR}/include)   # the public API (railcar/*.h)
 target_compile_options(_railcar PRIVATE -Wall -Wextra)
 set(RAILCAR_PY_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/railcar)

@@ -9,6 +9,7 @@
 #include "analysis/Audit.h"
 #include "analysis/Compare.h"
 #include "analysis/Modes.h"
+#include "analysis/Spectrum.h"   // channelUnit(): the unit of a channel name
 #include "analysis/Sweep.h"
 #include "railcar/Run.h"
 

@@ -1,18 +1,19 @@
-// The C++ half of `import railcar` (docs/python.md): pybind11 bindings of the library's loaders,
-// runs and analyses. The Python package (python/railcar/__init__.py) checks the types of what a
-// user passes, names the keyword in its messages and wraps these functions; this module does the
-// work with the command line's own functions (app/CommonOptions.h, app/RunReports.h), so a
+// The C++ half of `import railcar` (docs/python.md): pybind11 bindings of the public library
+// (include/railcar/, the CMake target railcar::railcar; nothing of the command line). The Python
+// package (python/railcar/__init__.py) checks the types of what a user passes and wraps these
+// functions; the runs, checks and documents are the library's, the same the CLI calls, so a
 // result equals the CLI's to the last digit.
 //
 // Conventions: documents (summaries, reports) cross as JSON text (nlohmann's shortest round-trip
 // numbers, parsed by Python's json: the same doubles); time series as NumPy arrays. Every
-// railcar::Error becomes railcar.Error (a ValueError) with the CLI's message. The GIL is released
-// while engines are built and run, so Python threads run cases in parallel.
+// railcar::Error becomes railcar.Error (a ValueError) with the library's message, its inputs
+// named as this package's keywords (core/InputSpelling.h). The GIL is released while engines are
+// built and run, so Python threads run cases in parallel; a run checks for Ctrl-C now and then.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include <algorithm>
+#include <chrono>
 #include <map>
 #include <memory>
 #include <optional>
@@ -20,23 +21,11 @@
 #include <thread>
 #include <vector>
 
-#include "analysis/Compare.h"
-#include "analysis/Modes.h"
-#include "analysis/Spectrum.h"
-#include "analysis/Sweep.h"
-#include "app/CommonOptions.h"
-#include "app/DampingCommand.h"
-#include "app/OptionBounds.h"
-#include "app/RunReports.h"
-#include "core/Error.h"
-#include "core/NumberText.h"
-#include "model/VehicleLoader.h"
-#include "scenario/ScenarioBounds.h"
-#include "scenario/ScenarioLoader.h"
-#include "engines/EngineRegistry.h"
-#include "sim/Simulation.h"
-#include "track/TrackSpecLoader.h"
-#include "validation/ParameterSpace.h"
+#include "railcar/Damping.h"
+#include "railcar/Options.h"
+#include "railcar/Regimes.h"
+#include "railcar/Reports.h"
+#include "railcar/railcar.h"
 
 namespace py = pybind11;
 
@@ -54,7 +43,7 @@ struct ScenarioHandle {
   std::shared_ptr<const Scenario> s;
 };
 
-/// The options of a run, as the Python keywords give them (checked here with the CLI's ranges).
+/// The options of a run, as the Python keywords give them (checked by the library's Options.h).
 struct RunOptions {
   std::string engine = "simbody";
   std::string closedform_variant = "paper";
@@ -67,45 +56,41 @@ struct RunOptions {
   std::string settle_channel = "carbody_roll_deg";
 };
 
+/// The registry's check of an engine name, its message under the keyword `key` ("engine", "engines").
 void checkEngine(const std::string& engine, const std::string& key) {
-  const auto& names = engineNames();
-  if (std::find(names.begin(), names.end(), engine) != names.end()) return;
-  std::string list;
-  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-  throw Error(key + ": expected one of " + list + ", got '" + engine + "'");
+  try {
+    registeredEngine(engine);
+  } catch (const ArgumentError& e) {
+    throw ArgumentError(key, e.message());
+  }
+}
+
+/// The library's input ARGUMENT (VALUE) as a keyword of this package: "speed_mph", "engine='simbody'".
+std::string keywordSpelling(const std::string& argument, const std::string& value) {
+  return value.empty() ? argument : argument + "='" + value + "'";
 }
 
 void checkRange(const std::string& key, std::optional<double> v, const NumberRange& range) {
-  if (v && !range.contains(*v)) throw Error(key + ": expected " + range.expected() + ", got " + roundTripText(*v));
+  if (v) checkArgument(key, *v, range);
 }
 
-app::Loaded loaded(const Vehicle& v, const ScenarioHandle& s) { return app::Loaded{*v.p, *s.s}; }
-
-app::IntegratorChoice integratorChoice(const RunOptions& o) {
-  if (o.integrator != "rk4" && o.integrator != "dopri5")
-    throw Error("integrator: expected rk4 or dopri5, got '" + o.integrator + "'");
-  checkRange("step_s", o.step_s, app::option_bounds::kStep);
-  checkRange("rtol", o.rtol, app::option_bounds::kRtol);
-  app::IntegratorChoice c;
-  c.method = o.integrator;
-  if (o.step_s) c.step_s = *o.step_s;
-  c.rtol = o.rtol;
-  return c;
+/// The library's run options of the keywords (checked: ranges, names, the steady state).
+railcar::RunOptions libraryOptions(const RunOptions& o) {
+  checkEngine(o.engine, "engine");
+  checkRange("step_s", o.step_s, option_bounds::kStep);
+  checkRange("rtol", o.rtol, option_bounds::kRtol);
+  railcar::RunOptions r;
+  r.engine = o.engine;
+  r.integrator = parseIntegrator(o.integrator);
+  if (o.step_s) r.rk4_step_s = *o.step_s;
+  r.relative_tolerance = o.rtol;
+  r.steady_state = steadyStateOptionsFor(o.settle_tolerance, o.settle_cycles, o.max_duration_s, o.settle_channel);
+  return r;
 }
 
-EngineSettings engineSettings(const RunOptions& o) {
-  app::ModelOptions m;
-  m.closedform_variant = o.closedform_variant;
-  return app::engineSettings(m);
-}
-
-SteadyStateOptions steadyState(const RunOptions& o) {
-  app::SteadyStateChoice c;
-  c.tolerance = o.settle_tolerance;
-  c.cycles = o.settle_cycles;
-  c.max_duration_s = o.max_duration_s;
-  c.channel = o.settle_channel;
-  return app::steadyStateOptions(c);
+/// The model of the handles (shared, not copied) with the keywords' engine settings.
+Model modelOf(const Vehicle& v, const ScenarioHandle& s, const RunOptions& o) {
+  return Model{v.p, s.s, engineSettingsFor(o.closedform_variant)};
 }
 
 py::array_t<double> vectorArray(const std::vector<double>& v) {
@@ -136,19 +121,18 @@ struct Finished {
 };
 
 /// Builds the engine and runs it, as `railcar run` does, and makes its documents; call without the GIL.
-Finished runCase(const app::Loaded& l, const RunOptions& o, const app::IntegratorChoice& choice,
-                 const EngineSettings& settings, const SteadyStateOptions& steady) {
+Finished runCase(const Model& m, const railcar::RunOptions& o, const ProgressCallback& progress = {}) {
   Finished f;
-  auto engine = makeEngine(o.engine, l.vehicle, l.scenario, settings);
-  const IntegratorOptions io = app::integratorOptions(choice, o.engine);
-  RunControl control = runControlFor(l.scenario, l.vehicle);
-  control.steady_state = steady;
-  f.result = simulate(*engine, l.scenario, io, {}, control);
+  auto engine = makeEngineFor(m, o.engine);
+  const IntegratorOptions io = integratorOptionsFor(o);
+  RunControl control = runControlFor(*m.scenario, *m.vehicle);
+  control.steady_state = o.steady_state;
+  f.result = simulate(*engine, *m.scenario, io, progress, control);
   f.engine_name = engine->name();
   const nlohmann::json summary = summarizeRun(f.result);   // once: it refines extrema and filters
-  f.summary_text = app::runSummaryDocument(l, *engine, o.integrator, io, f.result, summary).dump(2) + "\n";
+  f.summary_text = runSummaryDocument(*m.vehicle, *m.scenario, *engine, io, f.result, summary).dump(2) + "\n";
   analysis::SweepResult one;
-  one.rows.push_back(analysis::sweepRowOf(l.scenario.speed_mph, f.result, summary));
+  one.rows.push_back(analysis::sweepRowOf(m.scenario->speed_mph, f.result, summary));
   f.row_text = analysis::sweepJson(one)["rows"][0].dump();
   return f;
 }
@@ -172,84 +156,52 @@ py::dict runDict(const Finished& f) {
 
 // ------------------------------------------------------------------ loaders
 Vehicle loadVehicleWith(const std::string& path, const std::map<std::string, std::string>& overrides) {
-  const std::string file = resolveVehiclePath(path);
-  if (overrides.empty()) return Vehicle{std::make_shared<const VehicleParameters>(loadVehicle(file))};
-  const validation::ParameterSpace space(file);
-  for (const auto& kv : overrides) {
-    if (validation::ParameterSpace::isScenarioKey(kv.first))
-      throw Error(kv.first + ": a scenario key; give it to load_scenario's overrides");
-    space.checkKey(kv.first);
-  }
-  return Vehicle{std::make_shared<const VehicleParameters>(space.vehicle(overrides))};
+  return Vehicle{std::make_shared<const VehicleParameters>(loadVehicleFile(path, overrides))};
 }
 
 ScenarioHandle loadScenarioWith(const std::string& name_or_path, const Vehicle& vehicle,
                                 const std::map<std::string, std::string>& overrides, std::optional<double> speed_mph,
                                 std::optional<double> duration_s, const std::string& freight_location,
                                 const std::string& track, std::optional<long long> track_seed) {
-  const std::string file = resolveScenarioPath(name_or_path);
-  Scenario s;
-  if (overrides.empty()) {
-    s = loadScenario(file, *vehicle.p);
-  } else {
-    validation::Overrides scenario_keys;
-    for (const auto& [k, v] : overrides) scenario_keys["scenario." + k] = v;
-    const validation::ParameterSpace space(vehicle.p->source_file);
-    for (const auto& kv : scenario_keys) space.checkKey(kv.first, file);
-    s = space.scenario(file, *vehicle.p, scenario_keys);
-    s.source_file = file;   // not the temporary copy the overrides were applied to
-  }
-  applyScenarioOverrides(s, speed_mph, duration_s, freight_location, *vehicle.p);
-  if (!track.empty()) s.track = trackFromArgument(track, tracksDirectory());
-  if (track_seed) {
-    if (*track_seed < 0) throw Error("track_seed: expected a whole number >= 0, got " + std::to_string(*track_seed));
-    if (s.track.random.empty())
-      throw Error("track_seed: the track of scenario '" + s.name +
-                  "' has no random source (give track='class3_random' or another random track, docs/track.md)");
-    for (RandomSpec& r : s.track.random) r.seed = static_cast<std::uint64_t>(*track_seed);
-  }
+  Scenario s = loadScenarioFile(name_or_path, *vehicle.p, overrides);
+  applyScenarioChanges(s, {speed_mph, duration_s, freight_location, track, track_seed}, *vehicle.p);
   return ScenarioHandle{std::make_shared<const Scenario>(std::move(s))};
 }
 
 // ------------------------------------------------------------------ runs and analyses
 py::dict run(const Vehicle& v, const ScenarioHandle& s, const RunOptions& o) {
-  checkEngine(o.engine, "engine");
-  const auto choice = integratorChoice(o);
-  const auto settings = engineSettings(o);
-  const auto steady = steadyState(o);
-  const app::Loaded l = loaded(v, s);
+  const railcar::RunOptions ro = libraryOptions(o);
+  const Model m = modelOf(v, s, o);
   Finished f;
   {
     py::gil_scoped_release release;
-    f = runCase(l, o, choice, settings, steady);
+    f = runCase(m, ro);
   }
   return runDict(f);
 }
 
 std::string staticEquilibrium(const Vehicle& v, const ScenarioHandle& s, const RunOptions& o) {
   checkEngine(o.engine, "engine");
-  const auto settings = engineSettings(o);
-  const app::Loaded l = loaded(v, s);
+  const Model m = modelOf(v, s, o);
   py::gil_scoped_release release;
-  return app::staticEquilibriumReport(staticState(makeModel(l.vehicle, l.scenario, settings), o.engine), l).dump();
+  return staticEquilibriumReport(staticState(m, o.engine), *m.vehicle, *m.scenario).dump();
 }
 
 std::string modes(const Vehicle& v, const ScenarioHandle& s, const RunOptions& o, std::optional<double> angle_length_in) {
   checkEngine(o.engine, "engine");
-  checkRange("angle_length_in", angle_length_in, app::option_bounds::kAngleLength);
-  const auto settings = engineSettings(o);
-  const app::Loaded l = loaded(v, s);
+  checkRange("angle_length_in", angle_length_in, option_bounds::kAngleLength);
+  const Model m = modelOf(v, s, o);
   py::gil_scoped_release release;   // modelModes() makes the damping viscous, as `railcar modes`
-  return app::modesReport(modelModes(makeModel(l.vehicle, l.scenario, settings), o.engine, angle_length_in), l).dump();
+  return modesReport(modelModes(m, o.engine, angle_length_in), *m.vehicle, *m.scenario).dump();
 }
 
 /// Both runs (one per thread, as `railcar compare`), then compare.json's document.
 py::tuple compare(const Vehicle& v, const ScenarioHandle& s, const RunOptions& reference, const RunOptions& other) {
   checkEngine(reference.engine, "engines");
   checkEngine(other.engine, "engines");
-  const auto choice = integratorChoice(reference);
-  const auto settings = engineSettings(reference);
-  const app::Loaded l = loaded(v, s);
+  railcar::RunOptions ra = libraryOptions(reference), rb = libraryOptions(other);
+  ra.steady_state = rb.steady_state = {};   // compare runs the scenario's duration
+  const Model m = modelOf(v, s, reference);
   Finished a, b;
   nlohmann::json j;
   {
@@ -257,13 +209,13 @@ py::tuple compare(const Vehicle& v, const ScenarioHandle& s, const RunOptions& r
     std::exception_ptr eb;
     std::thread t([&] {
       try {
-        b = runCase(l, other, choice, settings, {});
+        b = runCase(m, rb);
       } catch (...) {
         eb = std::current_exception();
       }
     });
     try {
-      a = runCase(l, reference, choice, settings, {});
+      a = runCase(m, ra);
     } catch (...) {
       t.join();
       throw;
@@ -271,13 +223,14 @@ py::tuple compare(const Vehicle& v, const ScenarioHandle& s, const RunOptions& r
     t.join();
     if (eb) std::rethrow_exception(eb);
     if (a.engine_name == b.engine_name)
-      throw Error("engines: expected REFERENCE,OTHER (two engines), got '" + reference.engine + "," + other.engine + "'");
+      throw ArgumentError("engines", "expected REFERENCE,OTHER (two engines), got '" + reference.engine + "," +
+                                         other.engine + "'");
     const analysis::Comparison c =
         analysis::compareSeries(a.result.series, b.result.series, a.engine_name, b.engine_name);
     j = analysis::comparisonJson(c);
-    j["scenario"] = l.scenario.name;
-    j["speed_mph"] = l.scenario.speed_mph;
-    j["duration_s"] = l.scenario.duration_s;
+    j["scenario"] = m.scenario->name;
+    j["speed_mph"] = m.scenario->speed_mph;
+    j["duration_s"] = m.scenario->duration_s;
   }
   return py::make_tuple(j.dump(), runDict(a), runDict(b));
 }
@@ -285,28 +238,28 @@ py::tuple compare(const Vehicle& v, const ScenarioHandle& s, const RunOptions& r
 /// `railcar sweep`: (sweep.json's document, sweep.csv's text).
 py::tuple sweep(const Vehicle& v, const ScenarioHandle& s, const std::vector<double>& speeds, const RunOptions& o,
                 int jobs, const std::string& direction) {
-  checkEngine(o.engine, "engine");
-  if (speeds.empty()) throw Error("speeds: expected at least one speed");
+  const railcar::RunOptions ro = libraryOptions(o);
+  if (speeds.empty()) throw ArgumentError("speeds", "expected at least one speed");
   if (speeds.size() > analysis::kMaxSweepRuns)
-    throw Error("speeds: " + std::to_string(speeds.size()) + " runs; at most " +
-                std::to_string(analysis::kMaxSweepRuns) + " are allowed");
+    throw ArgumentError("speeds", std::to_string(speeds.size()) + " runs; at most " +
+                                      std::to_string(analysis::kMaxSweepRuns) + " are allowed");
   for (double x : speeds)
     if (!scenario_bounds::kSpeed.contains(x))
-      throw Error("speeds: every speed must be " + scenario_bounds::kSpeed.expected() + ", got " + roundTripText(x));
-  checkRange("jobs", jobs > 0 ? std::optional<double>(jobs) : std::nullopt, app::option_bounds::kJobs);
+      throw ArgumentError("speeds", "every speed must be " + scenario_bounds::kSpeed.expected() + ", got " +
+                                        roundTripText(x));
+  checkRange("jobs", jobs > 0 ? std::optional<double>(jobs) : std::nullopt, option_bounds::kJobs);
+  const Model m = modelOf(v, s, o);
   analysis::SweepOptions so;
   so.engine = o.engine;
-  so.engine_settings = engineSettings(o);
   so.jobs = jobs;
   so.direction = analysis::parseSweepDirection(direction);
-  so.steady_state = steadyState(o);
-  so.integrator = app::integratorOptions(integratorChoice(o), o.engine);
-  const app::Loaded l = loaded(v, s);
+  so.steady_state = ro.steady_state;
+  so.integrator = integratorOptionsFor(ro);
   std::string report, csv;
   {
     py::gil_scoped_release release;
-    const analysis::SweepResult r = analysis::runSweep(l.vehicle, l.scenario, speeds, so);
-    report = app::sweepReport(r, l, so.integrator.relative_tolerance).dump();
+    const analysis::SweepResult r = sweepSpeeds(m, speeds, so);
+    report = sweepReport(r, *m.vehicle, *m.scenario, so.integrator.relative_tolerance).dump();
     csv = analysis::sweepCsv(r);
   }
   return py::make_tuple(report, csv);
@@ -314,14 +267,10 @@ py::tuple sweep(const Vehicle& v, const ScenarioHandle& s, const std::vector<dou
 
 std::string damping(const Vehicle& v, std::optional<double> frequency_hz, std::optional<double> speed_mph,
                     std::optional<double> amplitude_in) {
-  checkRange("frequency_hz", frequency_hz, app::option_bounds::kDampingFrequency);
+  checkRange("frequency_hz", frequency_hz, option_bounds::kDampingFrequency);
   checkRange("speed_mph", speed_mph, scenario_bounds::kSpeed);
-  checkRange("amplitude_in", amplitude_in, app::option_bounds::kDampingAmplitude);
-  app::DampingOptions o;
-  o.frequency_hz = frequency_hz;
-  o.speed_mph = speed_mph;
-  o.amplitude_in = amplitude_in;
-  return app::dampingReportFor(*v.p, o).dump();
+  checkRange("amplitude_in", amplitude_in, option_bounds::kDampingAmplitude);
+  return dampingStudy(*v.p, {frequency_hz, speed_mph, amplitude_in}).dump();
 }
 
 /// Writes DIR/timeseries.csv and DIR/summary.json of a run dict as `railcar run` does.
@@ -339,7 +288,7 @@ std::string writeRun(const std::string& dir, py::array_t<double, py::array::c_st
     for (std::size_t j = 0; j < names.size(); ++j) row[j] = m(i, static_cast<py::ssize_t>(j));
     ts.append(t(i), row);
   }
-  return app::writeRunFolder(dir, ts, nlohmann::json::parse(summary_json), "out");   // dump(2) gives the text back
+  return writeRunFolder(dir, ts, nlohmann::json::parse(summary_json));   // dump(2) gives the text back
 }
 
 }  // namespace
@@ -349,13 +298,23 @@ PYBIND11_MODULE(_railcar, m) {
   using namespace railcar;
   using namespace railcar::python;
   m.doc() = "railcar's C++ library (use the railcar package, docs/python.md)";
-  py::register_exception<Error>(m, "Error", PyExc_ValueError);   // InputError too (a subclass)
+  static py::exception<Error> error_type(m, "Error", PyExc_ValueError);
+  // every railcar::Error (InputError too) is railcar.Error with the message; an ArgumentError's
+  // names its input by this package's keyword ("engine: unknown engine ...", core/InputSpelling.h)
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const Error& e) {
+      error_type(userMessage(e).c_str());
+    }
+  });
+  setInputSpelling(&keywordSpelling);
 
   py::class_<Vehicle>(m, "Vehicle")
       .def_property_readonly("source_file", [](const Vehicle& v) { return v.p->source_file; })
-      .def_property_readonly("damping", [](const Vehicle& v) { return std::string(app::dampingName(v.p->damping.model)); })
+      .def_property_readonly("damping", [](const Vehicle& v) { return std::string(dampingName(v.p->damping.model)); })
       .def_property_readonly("truck_type",
-                             [](const Vehicle& v) { return std::string(app::truckTypeName(v.p->damping.truck_type)); })
+                             [](const Vehicle& v) { return std::string(truckTypeName(v.p->damping.truck_type)); })
       .def_property_readonly("carbody", [](const Vehicle& v) { return std::string(carBodyModelName(v.p->carbody.model)); });
   py::class_<ScenarioHandle>(m, "Scenario")
       .def_property_readonly("name", [](const ScenarioHandle& s) { return s.s->name; })
@@ -401,5 +360,5 @@ PYBIND11_MODULE(_railcar, m) {
         py::arg("amplitude_in"));
   m.def("write_run", &writeRun, py::arg("dir"), py::arg("time"), py::arg("values"), py::arg("names"),
         py::arg("summary_json"));
-  m.def("scalar_text", &validation::scalarText, "the number as a YAML scalar that reads back to the same double");
+  m.def("scalar_text", &overrideText, "the number as a YAML scalar that reads back to the same double");
 }

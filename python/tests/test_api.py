@@ -149,7 +149,7 @@ def test_errors_carry_the_cli_messages(cli, car, tmp_path):
     assert str(e.value) == cli_error(cli, "static", "--scenario", "nonesuch")
     with pytest.raises(railcar.Error) as e:
         railcar.load_scenario("rocking", car, speed_mph=500)
-    assert str(e.value).startswith("--speed-mph: expected a number from")
+    assert str(e.value).startswith("speed_mph: expected a number from")   # the keyword, not the CLI flag
     assert issubclass(railcar.Error, ValueError)
 
 
@@ -183,7 +183,7 @@ def test_bad_scenario_values_name_the_key(car):
 
 def test_bad_run_options_name_the_key(car):
     s = railcar.load_scenario("rocking", car, duration_s=0.1)
-    with pytest.raises(railcar.Error, match="engine: expected one of closedform, simbody, got 'adams'"):
+    with pytest.raises(railcar.Error, match=r"engine: unknown engine 'adams' \(expected: closedform, simbody\)"):
         railcar.run(car, s, engine="adams")
     with pytest.raises(railcar.Error, match="rtoll: not an option"):
         railcar.run(car, s, engine="closedform", rtoll=1e-6)

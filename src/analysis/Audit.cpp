@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/Error.h"
+#include "core/InputSpelling.h"
 #include "output/Channels.h"
 #include "sim/ForceGroups.h"
 
@@ -54,9 +55,9 @@ Responses responses(Engine& e, const std::vector<Eigen::VectorXd>& dq, const std
 }  // namespace
 
 AuditResult runAudit(Engine& reference, Engine& other, const AuditOptions& o) {
-  RAILCAR_CHECK(o.states >= 1, "audit", "--states must be >= 1, got " + std::to_string(o.states));
+  RAILCAR_CHECK(o.states >= 1, "audit", spellInput("states") + " must be >= 1, got " + std::to_string(o.states));
   RAILCAR_CHECK(std::isfinite(o.amplitude) && o.amplitude > 0.0, "audit",
-                "--amplitude must be a positive number");
+                spellInput("amplitude") + " must be a positive number");
   RAILCAR_CHECK(reference.numCoordinates() == other.numCoordinates(), "audit", "the engines have different coordinates");
   const int n = reference.numCoordinates();
   const std::vector<std::string> names = reference.coordinateNames();
@@ -80,7 +81,7 @@ AuditResult runAudit(Engine& reference, Engine& other, const AuditOptions& o) {
           throw Error("audit: the " + std::string(r == &ra ? reference.name() : other.name()) +
                       " engine's acceleration of " + names[i] + " is not finite at random state " +
                       std::to_string(k + 1) + " (amplitude " + std::to_string(o.amplitude) +
-                      "): the state is outside the model's range; use a smaller --amplitude");
+                      "): the state is outside the model's range; use a smaller " + spellInput("amplitude"));
 
   AuditResult res;
   res.reference = reference.name();

@@ -7,6 +7,7 @@
 #include "analysis/SdofResponse.h"
 #include "analysis/MessageNumber.h"
 #include "core/Error.h"
+#include "core/InputSpelling.h"
 #include "core/Units.h"
 
 namespace railcar::analysis {
@@ -17,7 +18,7 @@ std::string srsSampleRateWarning(double fn_max_hz, double fs_hz) {
   if (fs_hz >= kSrsWarnSamplesPerCycle * fn_max_hz) return "";
   return "the sample rate " + messageNumber(fs_hz) + " Hz is below 10 x the highest natural frequency " + messageNumber(fn_max_hz) +
          " Hz: sampled SRS peaks there may be up to " + messageNumber(100.0 * srsPeakSamplingError(fn_max_hz, fs_hz)) +
-         "% low (1 - cos(pi fn / fs)); use a smaller output interval or a lower --f-max-hz";
+         "% low (1 - cos(pi fn / fs)); use a smaller output interval or a lower " + spellInput("f_max_hz");
 }
 
 ShockResponseSpectrum shockResponseSpectrum(const std::vector<double>& x, double fs_hz,

@@ -68,7 +68,7 @@ SweepDirection parseSweepDirection(const std::string& text) {
   if (text == "up") return SweepDirection::Up;
   if (text == "down") return SweepDirection::Down;
   if (text == "both") return SweepDirection::Both;
-  throw Error("--direction: expected up, down or both, got '" + text + "'");
+  throw ArgumentError("direction", "expected up, down or both, got '" + text + "'");
 }
 
 SweepRow sweepRow(double speed_mph, const TimeSeries& series, const nlohmann::json& s) {

@@ -19,13 +19,14 @@ namespace railcar::analysis {
 
 /// Parses "LO:HI:STEP" (mph) into the speeds LO, LO + STEP, ... <= HI (within
 /// 1e-9 STEP, so 10:30:0.5 ends at 30), each rounded to 1e-9 mph. Throws
-/// railcar::Error, with `option` (e.g. "--speeds") leading the message:
-///   --speeds: expected LO:HI:STEP in mph (e.g. 10:30:0.5), got 'X'
-///   --speeds: 'X' is not a number
-///   --speeds: LO, HI and STEP must be positive, got 'X'
-///   --speeds: LO (30 mph) must not exceed HI (10 mph)
-///   --speeds: 'X' gives N runs; at most 1000 are allowed
-std::vector<double> parseSpeeds(const std::string& text, const std::string& option = "--speeds");
+/// railcar::Error, with `option` (the caller's name of the text, e.g. the CLI's "--speeds")
+/// leading the message:
+///   OPTION: expected LO:HI:STEP in mph (e.g. 10:30:0.5), got 'X'
+///   OPTION: 'X' is not a number
+///   OPTION: LO, HI and STEP must be positive, got 'X'
+///   OPTION: LO (30 mph) must not exceed HI (10 mph)
+///   OPTION: 'X' gives N runs; at most 1000 are allowed
+std::vector<double> parseSpeeds(const std::string& text, const std::string& option = "speeds");
 
 constexpr std::size_t kMaxSweepRuns = 1000;
 
@@ -55,7 +56,7 @@ struct SweepRow {
 /// (up), falling (down) or both (two branches in parallel), as a train accelerates or
 /// coasts through a resonance (docs/analysis.md "Branches").
 enum class SweepDirection { Independent, Up, Down, Both };
-/// "up" | "down" | "both" (and "" for independent); throws railcar::Error naming --direction.
+/// "up" | "down" | "both" (and "" for independent); throws railcar::ArgumentError (argument "direction").
 SweepDirection parseSweepDirection(const std::string& text);
 
 struct SweepOptions {

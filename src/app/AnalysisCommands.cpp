@@ -17,9 +17,9 @@
 
 #include "analysis/Modes.h"
 #include "app/CommonOptions.h"
-#include "app/OptionBounds.h"
-#include "app/ResultFolder.h"
-#include "app/RunReports.h"
+#include "railcar/OptionBounds.h"
+#include "output/ResultFolder.h"
+#include "railcar/Reports.h"
 #include "analysis/Spectrum.h"
 #include "analysis/Sweep.h"
 #include "core/Error.h"
@@ -347,11 +347,11 @@ int AnalysisCommands::State::runSweep() {
     progress = [&bar](double fraction, std::size_t done, std::size_t total) {
       bar.draw(done == total ? 1.0 : fraction, std::to_string(done) + "/" + std::to_string(total) + " runs");
     };
-  // both files in a temporary folder, moved into place together (app/ResultFolder.h)
+  // both files in a temporary folder, moved into place together (output/ResultFolder.h)
   ResultFolder folder(sw.out.empty() ? defaultOutputFolder("sweep-", scenario.name) : sw.out, sweepFolderEntries());
 
   const analysis::SweepResult r = analysis::runSweep(vehicle, scenario, speeds, o, progress);
-  const nlohmann::json j = sweepReport(r, model, o.integrator.relative_tolerance);
+  const nlohmann::json j = sweepReport(r, model.vehicle, model.scenario, o.integrator.relative_tolerance);
   writeTextFileAtomically(folder.file("sweep.csv"), analysis::sweepCsv(r));
   writeTextFileAtomically(folder.file("sweep.json"), j.dump(2) + "\n");
   folder.commit();
@@ -378,7 +378,7 @@ int AnalysisCommands::State::runModes() {
                                   mo.angle_length_in);
   const analysis::ModesResult& r = m.modes;
   if (mo.json) {
-    const nlohmann::json j = modesReport(m, model);
+    const nlohmann::json j = modesReport(m, model.vehicle, model.scenario);
     std::cout << j.dump(2) << "\n";
     return 0;
   }

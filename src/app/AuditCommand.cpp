@@ -1,6 +1,6 @@
 #include "app/AuditCommand.h"
 
-#include "app/OptionBounds.h"
+#include "railcar/OptionBounds.h"
 
 #include <algorithm>
 #include <iostream>

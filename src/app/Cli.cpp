@@ -1,5 +1,6 @@
 #include "app/Cli.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -14,17 +15,18 @@
 #include "app/AuditCommand.h"
 #include "app/DampingCommand.h"
 #include "app/CommonOptions.h"
-#include "app/OptionBounds.h"
+#include "railcar/OptionBounds.h"
 #include "app/CompareCommand.h"
 #include "app/LadingCommand.h"
 #include "app/RegimesCommand.h"
 #include "app/Plotting.h"
 #include "app/TrackCommands.h"
-#include "app/ResultFolder.h"
-#include "app/RunReports.h"
+#include "output/ResultFolder.h"
+#include "railcar/Reports.h"
 #include "app/ValidateCommand.h"
 #include "app/CalibrateCommand.h"
 #include "core/Error.h"
+#include "core/InputSpelling.h"
 #include "engines/EngineRegistry.h"
 #include "railcar/Analyses.h"
 #include "output/CsvWriter.h"
@@ -35,6 +37,14 @@
 namespace railcar::app {
 
 namespace {
+
+/// The library's input ARGUMENT (VALUE) as this program's option: "--speed-mph", "--engine simbody"
+/// (core/InputSpelling.h; every option is its argument's name with dashes).
+std::string optionSpelling(const std::string& argument, const std::string& value) {
+  std::string flag = "--" + argument;
+  std::replace(flag.begin(), flag.end(), '_', '-');
+  return value.empty() ? flag : flag + " " + value;
+}
 
 /// The run's progress on the terminal: "[####---]  45%  t = 5.400 s".
 ProgressCallback terminalProgress(bool quiet) {
@@ -67,9 +77,9 @@ int runCommand(const RunOptions& o) {
   control.steady_state = steadyStateOptions(o.steady);
   const RunResult r = simulate(*engine, l.scenario, io, terminalProgress(o.quiet), control);
   const nlohmann::json summary = summarizeRun(r);
-  const nlohmann::json doc = runSummaryDocument(l, *engine, o.integrator.method, io, r, summary);
+  const nlohmann::json doc = runSummaryDocument(l.vehicle, l.scenario, *engine, io, r, summary);
 
-  // both files in a temporary folder, moved into place together (app/ResultFolder.h)
+  // both files in a temporary folder, moved into place together (output/ResultFolder.h)
   writeTimeSeriesCsv(r.series, folder.file("timeseries.csv"));
   writeTextFileAtomically(folder.file("summary.json"), doc.dump(2) + "\n");
   folder.commit();
@@ -101,7 +111,7 @@ struct StaticOptions {
 int staticCommand(const StaticOptions& o) {
   Loaded l = loadModel(o.model);
   const StaticState st = staticState(makeModel(l.vehicle, l.scenario, engineSettings(o.model)), o.model.engine);
-  const nlohmann::json j = staticEquilibriumReport(st, l);
+  const nlohmann::json j = staticEquilibriumReport(st, l.vehicle, l.scenario);
   if (o.json) {
     std::cout << j.dump(2) << "\n";
     return 0;
@@ -160,6 +170,8 @@ int benchCommand(const BenchOptions& o) {
 }  // namespace
 
 int runCli(int argc, char** argv) {
+  setInputSpelling(&optionSpelling);   // the library's messages name its inputs as our options
+  removeResultTemporariesOnSignals();   // Ctrl-C leaves no half-written result folder
   CLI::App app{
       "railcar: railroad freight-car dynamics (the 27-DOF box car of the 1977 IIT/DOT report).\n"
       "Units: inch, pound-force, second. See docs/cli.md."};
@@ -234,7 +246,7 @@ int runCli(int argc, char** argv) {
     if (analysis.selected()) return analysis.run();
     if (track.selected()) return track.run();
   } catch (const std::exception& e) {
-    std::cerr << "railcar: error: " << e.what() << "\n";
+    std::cerr << "railcar: error: " << userMessage(e) << "\n";   // "--engine: ..." of an ArgumentError
     return 1;
   }
   return 1;

@@ -8,11 +8,12 @@
 
 #include <CLI/CLI.hpp>
 
-#include "app/OptionBounds.h"
+#include "railcar/OptionBounds.h"
 #include "core/Error.h"
 #include "core/NumberText.h"
 #include "engines/EngineRegistry.h"
-#include "railcar/Run.h"
+#include "railcar/Model.h"
+#include "railcar/Options.h"
 #include "model/VehicleLoader.h"
 #include "scenario/ScenarioBounds.h"
 #include "scenario/ScenarioLoader.h"
@@ -93,16 +94,11 @@ Loaded loadModel(const ModelOptions& o) {
   Loaded l;
   l.vehicle = loadVehicleOptions(o);
   l.scenario = loadScenario(resolveScenarioPath(o.scenario), l.vehicle);
-  applyScenarioOverrides(l.scenario, o.speed_mph, o.duration_s, o.freight_location, l.vehicle);
-  if (!o.track.empty()) l.scenario.track = trackFromArgument(o.track, tracksDirectory());
+  applyScenarioChanges(l.scenario, {o.speed_mph, o.duration_s, o.freight_location, o.track, std::nullopt}, l.vehicle);
   return l;
 }
 
-EngineSettings engineSettings(const ModelOptions& o) {
-  EngineSettings s;
-  s.closedform_variant = parseVariant(o.closedform_variant, "--closedform-variant");
-  return s;
-}
+EngineSettings engineSettings(const ModelOptions& o) { return engineSettingsFor(o.closedform_variant); }
 
 CarBodyModel parseCarBodyModel(const std::string& text, const std::string& option) {
   for (CarBodyModel m : {CarBodyModel::Rigid, CarBodyModel::TorsionalTwoMass, CarBodyModel::Beam})
@@ -110,12 +106,6 @@ CarBodyModel parseCarBodyModel(const std::string& text, const std::string& optio
   throw Error(option + ": expected rigid, torsional-two-mass or beam, got '" + text + "'");
 }
 
-const char* dampingName(DampingModel m) {
-  return m == DampingModel::Coulomb ? "coulomb" : m == DampingModel::FrictionWedge ? "friction_wedge" : "viscous";
-}
-const char* truckTypeName(TruckType t) {
-  return t == TruckType::VariableDamped ? "variable_damped" : "constant_damped";
-}
 
 std::vector<std::string> parseEngineList(const std::string& text) {
   std::vector<std::string> out;
@@ -163,26 +153,13 @@ void addSteadyStateOptions(CLI::App* cmd, SteadyStateChoice& c) {
 }
 
 SteadyStateOptions steadyStateOptions(const SteadyStateChoice& c) {
-  SteadyStateOptions o;
-  if (!c.tolerance) return o;
-  if (!(std::isfinite(*c.tolerance) && *c.tolerance > 0.0 && *c.tolerance < 1.0))
-    throw Error("--settle-tolerance: expected a fraction in (0, 1), got " + roundTripText(*c.tolerance));
-  if (c.cycles < 2 || c.cycles > 100)
-    throw Error("--settle-cycles: expected 2 to 100 cycles, got " + std::to_string(c.cycles));
-  if (!(std::isfinite(c.max_duration_s) && c.max_duration_s > 0.0 && c.max_duration_s <= 3600.0))
-    throw Error("--max-duration-s: expected a duration in (0, 3600] s, got " + roundTripText(c.max_duration_s));
-  o.enabled = true;
-  o.tolerance = *c.tolerance;
-  o.cycles = c.cycles;
-  o.max_duration_s = c.max_duration_s;
-  o.channel = c.channel;
-  return o;
+  return steadyStateOptionsFor(c.tolerance, c.cycles, c.max_duration_s, c.channel);
 }
 
 IntegratorOptions integratorOptions(const IntegratorChoice& c, const std::string& engine) {
   RunOptions o;
   o.engine = engine;
-  o.integrator = c.method == "rk4" ? IntegratorKind::RK4 : IntegratorKind::DormandPrince45;
+  o.integrator = parseIntegrator(c.method);
   o.rk4_step_s = c.step_s;
   o.relative_tolerance = c.rtol;
   o.locate_events = c.event_location;

@@ -40,7 +40,7 @@ struct ModelOptionSet {
 
 /// The one check of every numeric option: a finite number within `range`, else CLI11's error
 /// "--opt: expected a number from MIN to MAX UNIT (WHY), got TEXT" (exit 1; NaN passed
-/// CLI::PositiveNumber, issue 15). Ranges: scenario/ScenarioBounds.h, app/OptionBounds.h.
+/// CLI::PositiveNumber, issue 15). Ranges: scenario/ScenarioBounds.h, railcar/OptionBounds.h.
 CLI::Validator checkedNumber(const NumberRange& range);
 
 /// "closedform (the paper's equations, docs/model.md) | simbody (...)": the engine table, for --help.
@@ -62,11 +62,9 @@ VehicleParameters loadVehicleOptions(const ModelOptions& o);
 /// The engine settings of the options (--closedform-variant).
 EngineSettings engineSettings(const ModelOptions& o);
 
-const char* dampingName(DampingModel m);
 
 /// "rigid" | "torsional-two-mass" | "beam" -> the car-body model; throws railcar::Error naming `option`.
 CarBodyModel parseCarBodyModel(const std::string& text, const std::string& option);
-const char* truckTypeName(TruckType t);
 
 /// "A,B,..." -> distinct names of engineNames(); throws railcar::Error naming --engines.
 std::vector<std::string> parseEngineList(const std::string& text);

@@ -1,7 +1,7 @@
 #include "app/CompareCommand.h"
 
-#include "app/OptionBounds.h"
-#include "app/ResultFolder.h"
+#include "railcar/OptionBounds.h"
+#include "output/ResultFolder.h"
 
 #include <filesystem>
 #include <iostream>
@@ -80,7 +80,7 @@ int runCompareCommand(const CompareOptions& o) {
   if (eb) std::rethrow_exception(eb);
 
   const analysis::Comparison c = analysis::compareSeries(ra.series, rb.series, a, b);
-  // every file in a temporary folder, moved into place together (app/ResultFolder.h)
+  // every file in a temporary folder, moved into place together (output/ResultFolder.h)
   ResultFolder folder(o.out.empty() ? defaultOutputFolder("compare-", l.scenario.name) : o.out,
                       compareFolderEntries(a, b));
   for (const auto& [name, r] : {std::pair<std::string, const RunResult*>{a, &ra}, {b, &rb}}) {

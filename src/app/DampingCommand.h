@@ -27,13 +27,4 @@ struct DampingOptions {
 CLI::App* addDampingCommand(CLI::App& app, DampingOptions& options);
 int runDampingCommand(const DampingOptions& options);
 
-/// Everything `railcar damping --json` prints, for a vehicle at f (Hz) and A (in).
-/// Throws railcar::Error for f <= 0 or A <= 0.
-nlohmann::json dampingReport(const VehicleParameters& vehicle, double frequency_hz, double amplitude_in);
-
-/// The report of `railcar damping` for `vehicle` (its truck type already chosen) at the options'
-/// frequency (or f = V/RL of their speed) and amplitude (default: damping.equivalent_amplitude_in);
-/// `options.vehicle` is not read. Throws railcar::Error as the command does.
-nlohmann::json dampingReportFor(VehicleParameters vehicle, const DampingOptions& options);
-
 }  // namespace railcar::app

@@ -9,9 +9,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include "app/OptionBounds.h"
+#include "railcar/OptionBounds.h"
 #include "app/Plotting.h"
-#include "app/ResultFolder.h"
+#include "output/ResultFolder.h"
 #include "core/Error.h"
 #include "engines/EngineRegistry.h"
 #include "output/CsvWriter.h"
@@ -172,7 +172,7 @@ int runRegimesCommand(const RegimesOptions& o) {
     if (o.out.empty()) throw Error("regimes: --out DIR is required (the result folder)");
     return studyCommand(o);
   } catch (const std::exception& e) {
-    std::cerr << "railcar: error: " << e.what() << "\n";
+    std::cerr << "railcar: error: " << userMessage(e) << "\n";
     return kExitError;
   }
 }

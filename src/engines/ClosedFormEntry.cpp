@@ -1,6 +1,7 @@
 // The closed-form engine's entry in the engine table: the paper's hand-derived equations.
 #include "closedform/ClosedFormModel.h"
 #include "core/Error.h"
+#include "core/InputSpelling.h"
 #include "engines/EngineEntries.h"
 
 namespace railcar::engines {
@@ -14,7 +15,8 @@ std::unique_ptr<Engine> buildClosedForm(const VehicleParameters& vehicle, const 
     throw InputError(vehicle.source_file, "carbody.model",
                      std::string("the closedform engine models the rigid car body only, got ") +
                          carBodyModelName(vehicle.carbody.model) +
-                         " (from the file or --carbody; use --engine simbody, or --carbody rigid)");
+                         " (from the file or " + spellInput("carbody") + "; use " + spellInput("engine", "simbody") + ", or " +
+                         spellInput("carbody", "rigid") + ")");
   closedform::ClosedFormOptions options{vehicle.damping.model, settings.closedform_variant};
   return std::make_unique<closedform::ClosedFormModel>(vehicle, scenario, options);
 }

@@ -36,12 +36,14 @@ const EngineInfo& lookup(const std::string& name, bool run_names) {
     if (e.name == name) return e;
     if (run_names && std::find(e.run_names.begin(), e.run_names.end(), name) != e.run_names.end()) return e;
   }
-  throw Error("--engine: unknown engine '" + name + "' (expected: " + engineNameList() + ")");
+  throw ArgumentError("engine", "unknown engine '" + name + "' (expected: " + engineNameList() + ")");
 }
 
 }  // namespace
 
 const EngineInfo& engineInfo(const std::string& name) { return lookup(name, true); }
+
+const EngineInfo& registeredEngine(const std::string& name) { return lookup(name, false); }
 
 const EngineOptionInfo& engineOption(const std::string& key) {
   for (const EngineInfo& e : engineRegistry())
@@ -73,7 +75,7 @@ IntegratorOptions defaultIntegratorOptions(const std::string& engine_name) {
 std::unique_ptr<Engine> makeEngine(const std::string& engine_name, const VehicleParameters& vehicle,
                                    const Scenario& scenario, const EngineSettings& settings) {
   checkPlausibility(vehicle);   // one check for every engine (model/Plausibility.h)
-  const EngineInfo& info = lookup(engine_name, false);   // registered names only
+  const EngineInfo& info = registeredEngine(engine_name);   // registered names only
   try {
     return info.factory(vehicle, scenario, settings);
   } catch (const Error&) {

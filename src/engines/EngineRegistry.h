@@ -48,8 +48,12 @@ struct EngineInfo {
 const std::vector<EngineInfo>& engineRegistry();
 
 /// The entry named `name` (a registered name or an Engine::name() of its run_names); throws
-/// railcar::Error "--engine: unknown engine 'NAME' (expected: closedform, simbody)".
+/// railcar::ArgumentError (argument "engine") "unknown engine 'NAME' (expected: closedform, simbody)".
 const EngineInfo& engineInfo(const std::string& name);
+
+/// The entry registered as `name` (what makeEngine() accepts; not a run name); throws the
+/// ArgumentError of engineInfo().
+const EngineInfo& registeredEngine(const std::string& name);
 
 /// The registered names joined by `separator` ("closedform, simbody").
 std::string engineNameList(const std::string& separator = ", ");

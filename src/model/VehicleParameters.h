@@ -105,6 +105,15 @@ enum class DampingModel { Viscous, Coulomb, FrictionWedge };
 /// variable_damped: wedges on load springs, friction proportional to spring compression.
 enum class TruckType { ConstantDamped, VariableDamped };
 
+/// "viscous", "coulomb", "friction_wedge" (the vehicle file's damping.model keywords).
+inline const char* dampingName(DampingModel m) {
+  return m == DampingModel::Coulomb ? "coulomb" : m == DampingModel::FrictionWedge ? "friction_wedge" : "viscous";
+}
+/// "constant_damped", "variable_damped" (damping.truck_type).
+inline const char* truckTypeName(TruckType t) {
+  return t == TruckType::VariableDamped ? "variable_damped" : "constant_damped";
+}
+
 struct DampingParameters {
   DampingModel model;                        // equivalent viscous (C-1) or Coulomb (SGNFUN)
   TruckType truck_type;                      // docs/damping.md

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/Error.h"
+#include "core/InputSpelling.h"
 #include "core/YamlReader.h"
 
 namespace railcar {
@@ -63,15 +64,15 @@ VehicleParameters withSingleFreightElement(const VehicleParameters& v, const Sce
     for (const auto& e : s.freight_elements) names += (names.empty() ? "" : ", ") + e.name;
     throw Error(engine + ": the scenario " + s.source_file + " lists " + std::to_string(s.freight_elements.size()) +
                 " freight elements (" + names + "); the " + engine +
-                " engine has the paper's one freight element: use --engine simbody");
+                " engine has the paper's one freight element: use " + spellInput("engine", "simbody"));
   }
   const FreightElement& e = s.freight_elements.front();
   const auto& k = e.stiffness_lb_per_in;
   const auto& c = e.damping_lb_s_per_in;
   if (k[0] != k[1] || k[0] != k[2] || c[0] != c[1] || c[0] != c[2])
     throw Error(engine + ": freight element '" + e.name + "' of " + s.source_file +
-                " has a cushion that differs between the axes; the paper's closed form has one KF and one CF: use "
-                "--engine simbody");
+                " has a cushion that differs between the axes; the paper's closed form has one KF and one CF: use " +
+                spellInput("engine", "simbody"));
   VehicleParameters out = v;
   out.freight.weight_lb = e.weight_lb;
   out.freight.cushion_stiffness_lb_per_in = k[0];

@@ -81,9 +81,9 @@ void checkScenario(const Scenario& s) {
                          yaml::formatNumber(s.coupler.frequency_hz));
 }
 
-[[noreturn]] void throwOptionError(const std::string& option, const std::string& expected,
+[[noreturn]] void throwOptionError(const std::string& argument, const std::string& expected,
                                    double value) {
-  throw Error(option + ": expected " + expected + ", got " + yaml::formatNumber(value));
+  throw ArgumentError(argument, "expected " + expected + ", got " + yaml::formatNumber(value));
 }
 
 }  // namespace
@@ -181,25 +181,25 @@ void applyScenarioOverrides(Scenario& scenario, std::optional<double> speed_mph,
                             const VehicleParameters& vehicle) {
   // Check everything first, so that a bad option leaves the scenario untouched.
   if (speed_mph && !scenario_bounds::kSpeed.contains(*speed_mph))
-    throwOptionError("--speed-mph", scenario_bounds::kSpeed.expected(), *speed_mph);
+    throwOptionError("speed_mph", scenario_bounds::kSpeed.expected(), *speed_mph);
   if (duration_s) {
     if (!scenario_bounds::kDuration.contains(*duration_s))
-      throwOptionError("--duration-s", scenario_bounds::kDuration.expected(), *duration_s);
+      throwOptionError("duration_s", scenario_bounds::kDuration.expected(), *duration_s);
     if (scenario.output_interval_s > *duration_s)
-      throwOptionError("--duration-s",
+      throwOptionError("duration_s",
                        "a number no less than the scenario's output_interval_s = " +
                            yaml::formatNumber(scenario.output_interval_s),
                        *duration_s);
     if (const auto problem = scenario_bounds::outputSizeProblem(*duration_s, scenario.output_interval_s))
-      throw Error("--duration-s: " + *problem + " (shorten the run or raise the scenario's output_interval_s)");
+      throw ArgumentError("duration_s", *problem + " (shorten the run or raise the scenario's output_interval_s)");
   }
   std::optional<FreightLocation> freight;
   if (!freight_location_name_or_empty.empty() && !scenario.freight_elements.empty())
-    throw Error("--freight-location: the scenario " + scenario.source_file +
+    throw ArgumentError("freight_location", "the scenario " + scenario.source_file +
                 " lists freight_elements; their locations are given there");
   if (!freight_location_name_or_empty.empty()) {
     if (!isFreightLocationPreset(freight_location_name_or_empty))
-      throw Error("--freight-location: expected one of: " +
+      throw ArgumentError("freight_location", "expected one of: " +
                   yaml::joinNames(freightLocationPresetNames()) + "; got \"" +
                   freight_location_name_or_empty + "\"");
     freight = freightLocationPreset(freight_location_name_or_empty, vehicle);

@@ -46,10 +46,11 @@ FreightLocation freightLocationPreset(const std::string& name, const VehiclePara
 /// locates the freight_location presets. Throws railcar::InputError.
 Scenario loadScenario(const std::string& path, const VehicleParameters& vehicle);
 
-/// Command-line overrides (--speed-mph, --duration-s, --freight-location);
-/// unset/empty ones leave the scenario as it is. Checks the same ranges as the
-/// file and throws railcar::Error "--option: expected ..., got ..." without
-/// changing `scenario` when any override is invalid.
+/// A run's overrides of the scenario's speed, duration and freight location (the CLI's
+/// --speed-mph, --duration-s, --freight-location); unset/empty ones leave the scenario as it
+/// is. Checks the same ranges as the file and throws railcar::ArgumentError (argument
+/// "speed_mph", "duration_s" or "freight_location") "expected ..., got ..." without changing
+/// `scenario` when any override is invalid.
 void applyScenarioOverrides(Scenario& scenario, std::optional<double> speed_mph,
                             std::optional<double> duration_s,
                             const std::string& freight_location_name_or_empty,

@@ -119,7 +119,7 @@ std::string regimesReportMarkdown(const json& r, const std::string& figures_note
 
 json compareResults(const json& a, const json& b, const std::string& label_a, const std::string& label_b) {
   if (a.at("suite") != b.at("suite"))
-    throw Error("regimes --compare: the results are of different suites ('" + a.at("suite").get<std::string>() +
+    throw ArgumentError("compare", "the results are of different suites ('" + a.at("suite").get<std::string>() +
                 "' and '" + b.at("suite").get<std::string>() + "')");
   json out;
   out["suite"] = a.at("suite");
@@ -133,7 +133,7 @@ json compareResults(const json& a, const json& b, const std::string& label_a, co
     const json* gb = nullptr;
     for (const json& g : b.at("regimes"))
       if (g.at("name") == ga.at("name")) gb = &g;
-    if (!gb) throw Error("regimes --compare: regime '" + ga.at("name").get<std::string>() + "' is missing from " + label_b);
+    if (!gb) throw ArgumentError("compare", "regime '" + ga.at("name").get<std::string>() + "' is missing from " + label_b);
     json jr = {{"name", ga.at("name")}, {"verdicts", {ga.at("verdict"), gb->at("verdict")}}, {"criteria", json::array()}};
     for (const json& idj : ga.at("criteria")) {
       const std::string id = idj.get<std::string>();
@@ -143,7 +143,7 @@ json compareResults(const json& a, const json& b, const std::string& label_a, co
       json values = json::array();
       for (const json* g : {&ga, gb}) {
         if (g->at("speeds").empty() || !g->at("speeds")[0].at("criteria").contains(id))
-          throw Error("regimes --compare: criterion " + id + " of regime " + ga.at("name").get<std::string>() +
+          throw ArgumentError("compare", "criterion " + id + " of regime " + ga.at("name").get<std::string>() +
                       " is missing from one of the results");
         const int w = worstSpeedOf(*g, id, lower);
         const json& x = g->at("speeds")[w].at("criteria").at(id);

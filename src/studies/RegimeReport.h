@@ -20,8 +20,8 @@ std::string compareFigureName(const std::string& regime);
 std::string regimesReportMarkdown(const nlohmann::json& results, const std::string& figures_note);
 
 /// Two results of the same suite side by side: per regime and criterion, each design's worst
-/// value (over the speeds), its speed, the limit and the verdicts. Throws railcar::Error when the
-/// suites differ or a regime is missing from one of them.
+/// value (over the speeds), its speed, the limit and the verdicts. Throws railcar::ArgumentError
+/// (argument "compare") when the suites differ or a regime is missing from one of them.
 nlohmann::json compareResults(const nlohmann::json& a, const nlohmann::json& b, const std::string& label_a,
                               const std::string& label_b);
 std::string compareMarkdown(const nlohmann::json& comparison, const std::string& figures_note);

@@ -122,9 +122,12 @@ std::vector<double> windowRange(const std::vector<double>& x, std::size_t half) 
 
 TrackCheckReport checkTrack(const SampledTrack& t, const TrackLimits& limits, int cls, double rail_length_in,
                             bool runoff_everywhere) {
-  if (cls >= 6) throw Error("--class " + std::to_string(cls) + ": classes 6 and higher are 49 CFR 213 Subpart G "
-                            "(213.327, 213.331), not in this checker; expected 1, 2, 3, 4 or 5");
-  if (cls < 1) throw Error("--class " + std::to_string(cls) + ": expected 1, 2, 3, 4 or 5");
+  if (cls >= 6)
+    throw ArgumentError("class",
+                        "classes 6 and higher are 49 CFR 213 Subpart G (213.327, 213.331), not in this checker; "
+                        "expected 1, 2, 3, 4 or 5",
+                        std::to_string(cls));
+  if (cls < 1) throw ArgumentError("class", "expected 1, 2, 3, 4 or 5", std::to_string(cls));
   TrackCheckReport rep;
   rep.fra_class = cls;
   rep.spacing_in = t.spacing_in();

@@ -278,14 +278,14 @@ TrackSpec loadTrackSpec(const std::string& path, const std::string& tracks_dir) 
 }
 
 TrackSpec trackFromArgument(const std::string& arg, const std::string& tracks_dir) {
-  if (arg.empty()) throw Error("--track: expected a geometry file (*.csv), a track spec file or a name in " +
-                               tracks_dir);
+  if (arg.empty()) throw ArgumentError("track", "expected a geometry file (*.csv), a track spec file or a name in " +
+                                                   tracks_dir);
   try {
     return specFromText(arg, "", tracks_dir);
   } catch (const InputError&) {
     throw;
   } catch (const Error& e) {
-    throw Error(std::string("--track: ") + e.what());
+    throw ArgumentError("track", e.what());
   }
 }
 

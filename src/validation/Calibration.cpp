@@ -9,6 +9,7 @@
 #include <ceres/ceres.h>
 
 #include "core/Error.h"
+#include "core/InputSpelling.h"
 #include "scenario/ScenarioLoader.h"
 #include "validation/Parallel.h"
 
@@ -158,15 +159,15 @@ class ProgressCallback : public ceres::IterationCallback {
 CalibrationResult calibrate(const std::vector<Case>& cases, const ParameterSpace& space,
                             const std::vector<CalibrationParameter>& parameters, const CalibrationOptions& options,
                             const Progress& progress) {
-  if (parameters.empty()) throw Error("--params: expected at least one KEY");
-  if (cases.empty()) throw Error("--case: expected at least one validation case file");
+  if (parameters.empty()) throw ArgumentError("params", "expected at least one KEY");
+  if (cases.empty()) throw ArgumentError("case", "expected at least one validation case file");
   CalibrationResult res;
   const std::size_t n = parameters.size();
   res.start.resize(static_cast<Eigen::Index>(n));
   for (std::size_t j = 0; j < n; ++j) {
     const auto& par = parameters[j];
     for (std::size_t k = 0; k < j; ++k)
-      if (parameters[k].key == par.key) throw Error(par.key + ": given twice in --params");
+      if (parameters[k].key == par.key) throw Error(par.key + ": given twice in " + spellInput("params"));
     auto it = options.evaluation.overrides.find(par.key);
     double start;
     if (it != options.evaluation.overrides.end()) {
@@ -183,8 +184,10 @@ CalibrationResult calibrate(const std::vector<Case>& cases, const ParameterSpace
       start = space.number(par.key);
     }
     if ((par.lower && start < *par.lower) || (par.upper && start > *par.upper))
-      throw Error("--bounds " + par.key + ": [" + (par.lower ? fmt(*par.lower) : "-inf") + ", " +
-                  (par.upper ? fmt(*par.upper) : "inf") + "] excludes the start value " + fmt(start));
+      throw ArgumentError("bounds",
+                          "[" + (par.lower ? fmt(*par.lower) : "-inf") + ", " + (par.upper ? fmt(*par.upper) : "inf") +
+                              "] excludes the start value " + fmt(start),
+                          par.key);
     res.start[j] = start;
     res.keys.push_back(par.key);
   }

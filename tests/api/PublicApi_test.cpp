@@ -45,7 +45,7 @@ TEST(PublicApi, BadKeysAndValuesNameTheKey) {
                 " (expected the dotted path of a number or keyword in that file, e.g. "
                 "suspension.travel_to_solid_in or scenario.initial_equilibrium)");
   EXPECT_EQ(errorOf([] { loadVehicleFile("", {{"scenario.speed_mph", "30"}}); }),
-            "scenario.speed_mph: a scenario key; give it to loadScenarioFile()");
+            "scenario.speed_mph: a scenario key; give it to the scenario's overrides");
   // a value the loader refuses: the loader's message after the key and value
   const std::string bad = errorOf([] { loadVehicleFile("", {{"carbody.weight_lb", "heavy"}}); });
   EXPECT_EQ(bad.rfind("carbody.weight_lb = heavy: ", 0), 0u) << bad;

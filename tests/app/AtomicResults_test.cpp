@@ -1,4 +1,4 @@
-// A run's files are written completely or not at all (app/ResultFolder.h, docs/reliability.md):
+// A run's files are written completely or not at all (output/ResultFolder.h, docs/reliability.md):
 // a failing, an interrupted (SIGINT, SIGTERM) and a killed (SIGKILL) run leave the previous
 // run's files intact as a set; no temporary is left behind (after a SIGKILL: once the next run
 // has started). And a scenario's name never leads a default output folder outside out/.

@@ -12,6 +12,7 @@
 
 #include "TestPaths.h"
 #include "core/Error.h"
+#include "core/InputSpelling.h"
 #include "support/ShippedModels.h"
 
 namespace railcar {
@@ -53,9 +54,13 @@ TEST(EngineRegistry, UnknownNamesAreErrorsListingTheTable) {
   try {
     defaultRelativeTolerance("simbdy");
     FAIL();
-  } catch (const Error& e) {
-    EXPECT_STREQ(e.what(), "--engine: unknown engine 'simbdy' (expected: closedform, simbody)");
+  } catch (const ArgumentError& e) {
+    // the library names no flag: the CLI prefixes "--engine: ", Python "engine: " (core/InputSpelling.h)
+    EXPECT_STREQ(e.what(), "unknown engine 'simbdy' (expected: closedform, simbody)");
+    EXPECT_EQ(e.argument(), "engine");
+    EXPECT_EQ(argumentMessage(e), "engine: unknown engine 'simbdy' (expected: closedform, simbody)");
   }
+  EXPECT_THROW(registeredEngine("closedform-corrected"), ArgumentError);   // a run name, not a registered one
   EXPECT_EQ(engineOption("closedform_variant").values, (std::vector<std::string>{"paper", "corrected"}));
   try {
     engineOption("closedform_varient");

@@ -332,17 +332,24 @@ TEST(ScenarioOverrides, Rejected) {
   const auto apply = [&](std::optional<double> speed, std::optional<double> duration, const std::string& freight) {
     return errorOf([&] { applyScenarioOverrides(s, speed, duration, freight, boxcar()); });
   };
-  EXPECT_EQ(apply(-3.0, std::nullopt, ""), "--speed-mph: expected a number from 1 to 150 mph (speeds a freight car runs), got -3");
-  EXPECT_EQ(apply(0.0, std::nullopt, ""), "--speed-mph: expected a number from 1 to 150 mph (speeds a freight car runs), got 0");
+  EXPECT_EQ(apply(-3.0, std::nullopt, ""), "expected a number from 1 to 150 mph (speeds a freight car runs), got -3");
+  EXPECT_EQ(apply(0.0, std::nullopt, ""), "expected a number from 1 to 150 mph (speeds a freight car runs), got 0");
   EXPECT_EQ(apply(std::numeric_limits<double>::infinity(), std::nullopt, ""),
-            "--speed-mph: expected a number from 1 to 150 mph (speeds a freight car runs), got inf");
-  EXPECT_EQ(apply(std::nullopt, 0.0, ""), "--duration-s: expected a number from 0.001 to 3600 s (at most one hour of simulated time), got 0");
+            "expected a number from 1 to 150 mph (speeds a freight car runs), got inf");
+  EXPECT_EQ(apply(std::nullopt, 0.0, ""), "expected a number from 0.001 to 3600 s (at most one hour of simulated time), got 0");
   EXPECT_EQ(apply(std::nullopt, 0.001, ""),
-            "--duration-s: expected a number no less than the scenario's output_interval_s = 0.005, got 0.001");
+            "expected a number no less than the scenario's output_interval_s = 0.005, got 0.001");
   EXPECT_EQ(apply(std::nullopt, std::nullopt, "attic"),
-            "--freight-location: expected one of: cg, roof, front_floor; got \"attic\"");
+            "expected one of: cg, roof, front_floor; got \"attic\"");
   // A rejected set of overrides changes nothing, even the valid ones.
-  EXPECT_EQ(apply(30.0, 2.0, "attic").substr(0, 19), "--freight-location:");
+  EXPECT_EQ(apply(30.0, 2.0, "attic").substr(0, 17), "expected one of: ");
+  // the library names its inputs ("speed_mph"), the CLI and Python add their own spelling
+  try {
+    applyScenarioOverrides(s, -3.0, std::nullopt, "", boxcar());
+    FAIL();
+  } catch (const ArgumentError& e) {
+    EXPECT_EQ(e.argument(), "speed_mph");
+  }
   EXPECT_DOUBLE_EQ(s.speed_mph, 17.5);
   EXPECT_DOUBLE_EQ(s.duration_s, 15.0);
   EXPECT_EQ(s.freight.name, "roof");

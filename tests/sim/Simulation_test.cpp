@@ -96,8 +96,9 @@ TEST(Simulation, UnknownEngineIsAnError) {
   try {
     makeEngine("bogus", s.vehicle, s.scenario);
     FAIL();
-  } catch (const Error& e) {
-    EXPECT_STREQ(e.what(), "--engine: unknown engine 'bogus' (expected: closedform, simbody)");
+  } catch (const ArgumentError& e) {
+    EXPECT_STREQ(e.what(), "unknown engine 'bogus' (expected: closedform, simbody)");
+    EXPECT_EQ(e.argument(), "engine");
   }
 }
 

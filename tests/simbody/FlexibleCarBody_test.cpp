@@ -305,7 +305,7 @@ TEST(FlexibleCarBody, TheClosedFormEngineRejectsIt) {
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()), f.vehicle.source_file +
                                          ": carbody.model: the closedform engine models the rigid car body only, "
-                                         "got beam (from the file or --carbody; use --engine simbody, or --carbody rigid)");
+                                         "got beam (from the file or carbody; use engine = simbody, or carbody = rigid)");
   }
 }
 

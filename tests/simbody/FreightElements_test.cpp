@@ -131,7 +131,7 @@ TEST(FreightElements, ClosedFormRefusesMoreThanOne) {
   } catch (const Error& e) {
     EXPECT_EQ(std::string(e.what()), "closedform: the scenario " + two.source_file +
                                          " lists 2 freight elements (door, roof); the closedform engine has the "
-                                         "paper's one freight element: use --engine simbody");
+                                         "paper's one freight element: use engine = simbody");
   }
   Scenario aniso = f.scenario;
   aniso.freight_elements = {paperElement(f, "door")};

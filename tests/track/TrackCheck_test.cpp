@@ -107,8 +107,9 @@ TEST(TrackCheck, ClassSixAndHigherAreNotInThisTable) {
   try {
     checkTrack(sampled(compliantClass3(), 200), limits(), 6, 39 * kFt);
     FAIL();
-  } catch (const Error& e) {
-    EXPECT_STREQ(e.what(), "--class 6: classes 6 and higher are 49 CFR 213 Subpart G (213.327, 213.331), not in this "
+  } catch (const ArgumentError& e) {
+    EXPECT_EQ(e.argument(), "class");
+    EXPECT_STREQ(e.what(), "class 6: classes 6 and higher are 49 CFR 213 Subpart G (213.327, 213.331), not in this "
                            "checker; expected 1, 2, 3, 4 or 5");
   }
 }

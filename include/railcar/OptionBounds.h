@@ -1,10 +1,12 @@
 #pragma once
-// The admissible ranges of the command line's numeric options that no input file has (the
-// scenario's --speed-mph and --duration-s use scenario/ScenarioBounds.h): one table, checked by
-// the one validator checkedNumber() (app/CommonOptions.h), docs/reliability.md "Input ranges".
+// railcar's public C++ API (docs/library.md): the admissible ranges of the run and analysis
+// options that no input file has (the scenario's speed and duration use scenario/ScenarioBounds.h):
+// one table for the CLI (its validator checkedNumber(), app/CommonOptions.h) and Python (its
+// keywords), docs/reliability.md "Input ranges".
 #include "core/NumberRange.h"
+#include "scenario/ScenarioBounds.h"   // scenario_bounds::kSpeed, kDuration
 
-namespace railcar::app::option_bounds {
+namespace railcar::option_bounds {
 
 /// RK4 step: below 1e-7 s a 15 s run takes 6e8 evaluations; above 1e-2 s it misses the
 /// 10-100 Hz wheel-rail modes (docs/numerics.md).
@@ -26,4 +28,4 @@ inline const NumberRange kSpectrumStart{0.0, 1e5, "s", "a time within a run"};
 inline const NumberRange kDampingFrequency{1e-3, 1e3, "Hz", "a suspension motion"};
 inline const NumberRange kDampingAmplitude{1e-6, 10.0, "in", "within the spring travel"};
 
-}  // namespace railcar::app::option_bounds
+}  // namespace railcar::option_bounds

@@ -1,26 +1,28 @@
-#include "app/RunReports.h"
+// The commands' documents (include/railcar/Reports.h), for the CLI and Python alike.
+#include "railcar/Reports.h"
 
-#include "app/ResultFolder.h"
 #include "core/Error.h"
 #include "output/CsvWriter.h"
+#include "output/ResultFolder.h"
+#include "railcar/Options.h"
 
-namespace railcar::app {
+namespace railcar {
 
-nlohmann::json runSummaryDocument(const Loaded& l, const Engine& engine, const std::string& integrator_method,
+nlohmann::json runSummaryDocument(const VehicleParameters& vehicle, const Scenario& scenario, const Engine& engine,
                                   const IntegratorOptions& io, const RunResult& r, nlohmann::json summary) {
   nlohmann::json doc = std::move(summary);
   doc["run"] = {{"engine", engine.name()},
-                {"vehicle_file", l.vehicle.source_file},
-                {"scenario", l.scenario.name},
-                {"scenario_file", l.scenario.source_file},
-                {"track_file", l.scenario.track.source_file},
-                {"speed_mph", l.scenario.speed_mph},
+                {"vehicle_file", vehicle.source_file},
+                {"scenario", scenario.name},
+                {"scenario_file", scenario.source_file},
+                {"track_file", scenario.track.source_file},
+                {"speed_mph", scenario.speed_mph},
                 {"duration_s", r.series.time().back()},
-                {"damping", dampingName(l.vehicle.damping.model)},
-                {"truck_type", truckTypeName(l.vehicle.damping.truck_type)},   // docs/damping.md
-                {"carbody", carBodyModelName(l.vehicle.carbody.model)},   // docs/flexible.md
-                {"freight_location", l.scenario.freight.name},
-                {"integrator", integrator_method},
+                {"damping", dampingName(vehicle.damping.model)},
+                {"truck_type", truckTypeName(vehicle.damping.truck_type)},   // docs/damping.md
+                {"carbody", carBodyModelName(vehicle.carbody.model)},   // docs/flexible.md
+                {"freight_location", scenario.freight.name},
+                {"integrator", integratorName(io.kind)},
                 {"rtol", io.relative_tolerance},
                 {"event_location", io.locate_events},
                 {"force_evaluations", r.evaluations},
@@ -41,12 +43,13 @@ std::string writeRunFolder(const std::string& dir, const TimeSeries& series, con
   return folder.destination();
 }
 
-nlohmann::json staticEquilibriumReport(const StaticState& st, const Loaded& l) {
+nlohmann::json staticEquilibriumReport(const StaticState& st, const VehicleParameters& vehicle,
+                                       const Scenario& scenario) {
   auto value = [&](const std::string& n) { return st.channel(n); };
   nlohmann::json j;
   j["engine"] = st.engine;
-  j["vehicle_file"] = l.vehicle.source_file;
-  j["freight_location"] = l.scenario.freight.name;
+  j["vehicle_file"] = vehicle.source_file;
+  j["freight_location"] = scenario.freight.name;
   // vertical displacement of each body from its free-length position, in (negative = down)
   j["carbody_z_in"] = value("carbody_vertical_in");
   j["bolster_front_z_in"] = value("bolster_front_vertical_in");
@@ -68,24 +71,25 @@ nlohmann::json staticEquilibriumReport(const StaticState& st, const Loaded& l) {
   return j;
 }
 
-nlohmann::json modesReport(const ModelModes& m, const Loaded& model) {
+nlohmann::json modesReport(const ModelModes& m, const VehicleParameters& vehicle, const Scenario& scenario) {
   nlohmann::json j = analysis::modesJson(m.modes);
   j["engine"] = m.engine;
-  j["vehicle_file"] = model.vehicle.source_file;
-  j["freight_location"] = model.scenario.freight.name;
+  j["vehicle_file"] = vehicle.source_file;
+  j["freight_location"] = scenario.freight.name;
   j["damping"] = "viscous";
-  j["damping_speed_mph"] = model.scenario.speed_mph;
+  j["damping_speed_mph"] = scenario.speed_mph;
   return j;
 }
 
-nlohmann::json sweepReport(const analysis::SweepResult& r, const Loaded& model, double rtol) {
+nlohmann::json sweepReport(const analysis::SweepResult& r, const VehicleParameters& vehicle, const Scenario& scenario,
+                           double rtol) {
   nlohmann::json j = analysis::sweepJson(r);
-  j["vehicle_file"] = model.vehicle.source_file;
-  j["scenario_file"] = model.scenario.source_file;
-  j["freight_location"] = model.scenario.freight.name;
-  j["damping"] = dampingName(model.vehicle.damping.model);
+  j["vehicle_file"] = vehicle.source_file;
+  j["scenario_file"] = scenario.source_file;
+  j["freight_location"] = scenario.freight.name;
+  j["damping"] = dampingName(vehicle.damping.model);
   j["rtol"] = rtol;
   return j;
 }
 
-}  // namespace railcar::app
+}  // namespace railcar

@@ -1,4 +1,4 @@
-#include "app/ResultFolder.h"
+#include "output/ResultFolder.h"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -17,8 +17,9 @@
 #include <mutex>
 
 #include "core/Error.h"
+#include "core/InputSpelling.h"
 
-namespace railcar::app {
+namespace railcar {
 
 namespace fs = std::filesystem;
 
@@ -75,8 +76,13 @@ void installHandlers() {
   for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaction(sig, &sa, nullptr);
 }
 
+}  // namespace
+
+void removeResultTemporariesOnSignals() { std::call_once(g_handlers_installed, installHandlers); }
+
+namespace {
+
 int registerTemporary(const std::string& path) {
-  std::call_once(g_handlers_installed, installHandlers);
   if (path.size() >= kPathMax) return -1;
   for (std::size_t i = 0; i < kSlots; ++i) {
     if (g_used[i].load()) continue;
@@ -121,7 +127,7 @@ void removeStaleTemporaries(const fs::path& parent, const std::string& prefix) {
 }  // namespace
 
 ResultFolder::ResultFolder(std::string destination, std::vector<std::string> entries, std::string option)
-    : destination_(std::move(destination)), option_(std::move(option)) {
+    : destination_(std::move(destination)), option_(option.empty() ? spellInput("out") : std::move(option)) {
   fs::path dest = fs::path(destination_).lexically_normal();
   if (dest.filename().empty()) dest = dest.parent_path();   // "dir/"
   const std::string leaf = dest.filename().string();
@@ -180,4 +186,4 @@ void ResultFolder::commit() {
   unregisterTemporary(temporary_);
 }
 
-}  // namespace railcar::app
+}  // namespace railcar
