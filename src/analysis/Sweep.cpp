@@ -14,6 +14,7 @@
 #include "core/Error.h"
 #include "core/NumberText.h"
 #include "engines/EngineRegistry.h"
+#include "output/SummaryKeys.h"
 #include "output/Summary.h"
 #include "scenario/ScenarioLoader.h"
 
@@ -72,21 +73,22 @@ SweepDirection parseSweepDirection(const std::string& text) {
 }
 
 SweepRow sweepRow(double speed_mph, const TimeSeries& series, const nlohmann::json& s) {
-  auto get = [&](const char* key) { return s.at(key).is_null() ? 0.0 : s.at(key).get<double>(); };
+  auto get = [&](SummaryKey key) { return summaryNumber(s, key); };   // typed: a misspelt key does not compile
   SweepRow r;
   r.speed_mph = speed_mph;
-  r.max_roll_pp_deg = get("max_roll_pp_deg");
-  r.time_of_max_roll_s = get("time_of_max_roll_s");
+  r.max_roll_pp_deg = get(SummaryKey::MaxRollPpDeg);
+  r.time_of_max_roll_s = get(SummaryKey::TimeOfMaxRollS);
   const auto& wfl = series.column("wheels_front_left_lb");
   r.min_wheels_front_left_lb = *std::min_element(wfl.begin(), wfl.end());
-  for (const auto& d : s.at("wheel_lift_durations_s")) r.wheel_lift_total_s += d.get<double>();
-  r.wheel_lift_count = static_cast<int>(s.at("wheel_lift_durations_s").size());
-  r.max_centerplate_lb = std::max(get("max_centerplate_front_lb"), get("max_centerplate_rear_lb"));
-  r.max_wheel_load_lb = get("max_wheel_load_lb");
-  r.freight_lateral_pp_g = get("freight_lateral_pp_g");
-  r.freight_vertical_pp_g = get("freight_vertical_pp_g");
-  r.carbody_cg_lateral_pp_g = get("carbody_cg_lateral_pp_g");
-  r.carbody_cg_vertical_pp_g = get("carbody_cg_vertical_pp_g");
+  const nlohmann::json& lifts = summaryValue(s, SummaryKey::WheelLiftDurationsS);
+  for (const auto& d : lifts) r.wheel_lift_total_s += d.get<double>();
+  r.wheel_lift_count = static_cast<int>(lifts.size());
+  r.max_centerplate_lb = std::max(get(SummaryKey::MaxCenterplateFrontLb), get(SummaryKey::MaxCenterplateRearLb));
+  r.max_wheel_load_lb = get(SummaryKey::MaxWheelLoadLb);
+  r.freight_lateral_pp_g = get(SummaryKey::FreightLateralPpG);
+  r.freight_vertical_pp_g = get(SummaryKey::FreightVerticalPpG);
+  r.carbody_cg_lateral_pp_g = get(SummaryKey::CarbodyCgLateralPpG);
+  r.carbody_cg_vertical_pp_g = get(SummaryKey::CarbodyCgVerticalPpG);
   return r;
 }
 

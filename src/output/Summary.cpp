@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/Error.h"
+#include "output/SummaryKeys.h"
 #include "output/ExtremumRefinement.h"
 #include "output/WindowPeakToPeak.h"
 
@@ -527,6 +528,7 @@ nlohmann::json computeSummary(const TimeSeries& series, const SummaryOptions& op
                 t.size(), t.front(), t.back(), refined_count);
   defs["samples"] = sampling;
   s["definitions"] = defs;
+  checkSummaryKeys(s);   // the writer's keys are the table's (output/SummaryKeys.h)
   return s;
 }
 

@@ -1,5 +1,7 @@
 #include "sim/Simulation.h"
 
+#include "output/SummaryKeys.h"
+
 #include <chrono>
 #include <algorithm>
 #include <cmath>
@@ -34,7 +36,7 @@ nlohmann::json summarizeRun(const RunResult& r) {
   nlohmann::json s = computeSummary(r.dense, r.summary_options);
   if (r.steady_state.requested) {
     const SteadyStateResult& ss = r.steady_state;
-    s["steady_state"] = {{"channel", ss.channel},
+    s[summaryKeyName(SummaryKey::SteadyState)] = {{"channel", ss.channel},
                          {"settled", ss.settled},
                          {"settle_time_s", ss.settle_time_s},
                          {"amplitude", ss.amplitude},

@@ -36,14 +36,14 @@ TEST(Sweep, ParsesSpeeds) {
 }
 
 TEST(Sweep, BadSpeedsGiveExactMessages) {
-  EXPECT_EQ(errorOf("10:30"), "--speeds: expected LO:HI:STEP in mph (e.g. 10:30:0.5), got '10:30'");
-  EXPECT_EQ(errorOf("10:30:1:2"), "--speeds: expected LO:HI:STEP in mph (e.g. 10:30:0.5), got '10:30:1:2'");
-  EXPECT_EQ(errorOf("ten:30:1"), "--speeds: 'ten' is not a number");
-  EXPECT_EQ(errorOf("10::1"), "--speeds: '' is not a number");
-  EXPECT_EQ(errorOf("10:30:0"), "--speeds: LO, HI and STEP must be positive, got '10:30:0'");
-  EXPECT_EQ(errorOf("-5:30:1"), "--speeds: LO, HI and STEP must be positive, got '-5:30:1'");
-  EXPECT_EQ(errorOf("30:10:1"), "--speeds: LO (30 mph) must not exceed HI (10 mph)");
-  EXPECT_EQ(errorOf("10:30:0.01"), "--speeds: '10:30:0.01' gives 2001 runs; at most 1000 are allowed");
+  EXPECT_EQ(errorOf("10:30"), "speeds: expected LO:HI:STEP in mph (e.g. 10:30:0.5), got '10:30'");
+  EXPECT_EQ(errorOf("10:30:1:2"), "speeds: expected LO:HI:STEP in mph (e.g. 10:30:0.5), got '10:30:1:2'");
+  EXPECT_EQ(errorOf("ten:30:1"), "speeds: 'ten' is not a number");
+  EXPECT_EQ(errorOf("10::1"), "speeds: '' is not a number");
+  EXPECT_EQ(errorOf("10:30:0"), "speeds: LO, HI and STEP must be positive, got '10:30:0'");
+  EXPECT_EQ(errorOf("-5:30:1"), "speeds: LO, HI and STEP must be positive, got '-5:30:1'");
+  EXPECT_EQ(errorOf("30:10:1"), "speeds: LO (30 mph) must not exceed HI (10 mph)");
+  EXPECT_EQ(errorOf("10:30:0.01"), "speeds: '10:30:0.01' gives 2001 runs; at most 1000 are allowed");
   EXPECT_EQ(parseSpeeds("1:1000:1").size(), 1000u);   // the limit itself is allowed
 }
 
