@@ -4,6 +4,7 @@
 #include <string>
 
 #include "railcar/Engines.h"
+#include "output/SummaryKeys.h"   // the table of summary.json's keys: SummaryKey, summaryKeyTable()
 #include "sim/Simulation.h"   // RunResult, IntegratorOptions, SteadyStateOptions, summarizeRun()
 
 namespace railcar {

@@ -21,7 +21,7 @@ from ._railcar import Error
 __all__ = [
     "Error", "ArgumentError", "Vehicle", "Scenario", "RunResult", "SweepResult", "Comparison",
     "load_vehicle", "load_scenario", "run", "static", "modes", "compare", "sweep", "damping",
-    "engine_names", "scenario_names", "track_names", "models_directory",
+    "engine_names", "scenario_names", "track_names", "models_directory", "summary_keys",
     "study", "Case", "speed_cases", "seed_cases", "grid_cases",
 ]
 
@@ -33,6 +33,12 @@ class ArgumentError(Error, TypeError):
 def engine_names():
     """The engines run() accepts: closedform (the paper's equations), simbody (the multibody model)."""
     return list(_railcar.engine_names())
+
+
+def summary_keys():
+    """The keys of a run's summary (summary.json, docs/outputs.md): [(name, unit, meaning), ...],
+    the library's one table (output/SummaryKeys.h)."""
+    return [tuple(k) for k in _railcar.summary_keys()]
 
 
 def scenario_names():

@@ -13,12 +13,14 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <atomic>
 #include <chrono>
 #include <map>
 #include <memory>
 #include <optional>
 #include <string>
 #include <thread>
+#include <tuple>
 #include <vector>
 
 #include "railcar/Damping.h"
@@ -120,6 +122,36 @@ struct Finished {
   std::string row_text;       // its sweep row as JSON (sweepJson's keys and integer counts)
 };
 
+// ------------------------------------------------------------------ Ctrl-C during a run
+/// Ends a run whose Python signal handler raised (KeyboardInterrupt for Ctrl-C); the exception
+/// stays pending in the calling thread's Python state and is raised once the GIL is back.
+struct PythonSignalRaised : Error {
+  PythonSignalRaised() : Error("interrupted by a Python signal handler") {}
+};
+
+/// Wall time between two checks for signals during a run (<= 0: no checks); _set_interrupt_check_s.
+double g_interrupt_check_s = 0.1;
+/// Runs ended by a signal (for the tests: the run stopped, not merely finished before the handler ran).
+std::atomic<long> g_runs_interrupted{0};
+
+/// The progress hook of a run called from Python: at most every g_interrupt_check_s of wall time
+/// (the hook itself comes every 20 output samples; a clock read otherwise) it takes the GIL and
+/// runs Python's signal handlers (PyErr_CheckSignals, which does nothing outside the main
+/// thread); if one raised, the run ends with PythonSignalRaised, its engine and partial result
+/// discarded, nothing written.
+ProgressCallback interruptCheck() {
+  if (!(g_interrupt_check_s > 0.0)) return {};
+  const auto interval = std::chrono::duration<double>(g_interrupt_check_s);
+  auto last = std::make_shared<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now());
+  return [last, interval](double, double) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - *last < interval) return;
+    *last = now;
+    py::gil_scoped_acquire gil;
+    if (PyErr_CheckSignals() != 0) throw PythonSignalRaised();
+  };
+}
+
 /// Builds the engine and runs it, as `railcar run` does, and makes its documents; call without the GIL.
 Finished runCase(const Model& m, const railcar::RunOptions& o, const ProgressCallback& progress = {}) {
   Finished f;
@@ -173,9 +205,12 @@ py::dict run(const Vehicle& v, const ScenarioHandle& s, const RunOptions& o) {
   const railcar::RunOptions ro = libraryOptions(o);
   const Model m = modelOf(v, s, o);
   Finished f;
-  {
+  try {
     py::gil_scoped_release release;
-    f = runCase(m, ro);
+    f = runCase(m, ro, interruptCheck());
+  } catch (const PythonSignalRaised&) {
+    ++g_runs_interrupted;
+    throw py::error_already_set();   // the pending KeyboardInterrupt (or the handler's exception)
   }
   return runDict(f);
 }
@@ -360,5 +395,13 @@ PYBIND11_MODULE(_railcar, m) {
         py::arg("amplitude_in"));
   m.def("write_run", &writeRun, py::arg("dir"), py::arg("time"), py::arg("values"), py::arg("names"),
         py::arg("summary_json"));
+  m.def("summary_keys", [] {
+    std::vector<std::tuple<std::string, std::string, std::string>> keys;
+    for (const SummaryKeyInfo& k : summaryKeyTable()) keys.emplace_back(k.name, k.unit, k.meaning);
+    return keys;
+  });
+  m.def("_set_interrupt_check_s", [](double s) { g_interrupt_check_s = s; },
+        "wall time between a run's checks for Ctrl-C (<= 0: none); for measurements");
+  m.def("_runs_interrupted", [] { return g_runs_interrupted.load(); });
   m.def("scalar_text", &overrideText, "the number as a YAML scalar that reads back to the same double");
 }
