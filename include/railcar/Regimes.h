@@ -11,6 +11,10 @@
 
 namespace railcar {
 
+/// A suite file, or a name in modelsDirectory()/suites ("tangent_track"); throws
+/// railcar::ArgumentError (argument "suite") otherwise.
+std::string resolveSuitePath(const std::string& name_or_path);
+
 /// Every regime x speed case of `suite` on `vehicle` (each regime names its own track, freight and
 /// run control), each run on a new engine `options.engine` with `settings` and the integrator of
 /// `options` (its steady-state fields are not used: the regimes say how long to run), spread over

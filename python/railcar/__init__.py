@@ -20,7 +20,7 @@ from ._railcar import Error
 
 __all__ = [
     "Error", "ArgumentError", "Vehicle", "Scenario", "RunResult", "SweepResult", "Comparison",
-    "load_vehicle", "load_scenario", "run", "static", "modes", "compare", "sweep", "damping",
+    "load_vehicle", "load_scenario", "run", "static", "modes", "compare", "sweep", "damping", "regimes",
     "engine_names", "scenario_names", "track_names", "models_directory", "summary_keys",
     "study", "Case", "speed_cases", "seed_cases", "grid_cases",
 ]
@@ -389,6 +389,19 @@ def sweep(vehicle, scenario=None, speeds=(), engine="simbody", *, jobs=0, direct
     report, csv = _railcar.sweep(vehicle._h, scenario._h, speeds, _run_options(engine, options),
                                  _number("jobs", jobs, whole=True), _text("direction", direction))
     return SweepResult(json.loads(report), csv)
+
+
+def regimes(suite, vehicle=None, engine="simbody", *, jobs=0, closedform_variant=None, rtol=None):
+    """Every regime x speed case of a suite (a suite file or a name in models/suites, e.g.
+    "tangent_track") on the vehicle, judged against its criteria, as `railcar regimes`: the
+    content of results.json (a dict; docs/regimes.md), the cases spread over `jobs` threads
+    (0: every core; the result does not depend on it)."""
+    if vehicle is None:
+        vehicle = load_vehicle()
+    if not isinstance(vehicle, Vehicle):
+        raise ArgumentError(f"vehicle: expected a railcar.Vehicle, got {vehicle!r}")
+    o = _run_options(engine, {"closedform_variant": closedform_variant, "rtol": rtol})
+    return json.loads(_railcar.regimes(_text("suite", suite), vehicle._h, o, _number("jobs", jobs, whole=True)))
 
 
 def damping(vehicle=None, *, frequency_hz=None, speed_mph=None, amplitude_in=None):

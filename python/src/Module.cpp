@@ -308,6 +308,16 @@ std::string damping(const Vehicle& v, std::optional<double> frequency_hz, std::o
   return dampingStudy(*v.p, {frequency_hz, speed_mph, amplitude_in}).dump();
 }
 
+/// `railcar regimes`: results.json's document of the suite on the vehicle (local threads).
+std::string regimes(const std::string& suite_name_or_path, const Vehicle& v, const RunOptions& o, int jobs) {
+  const railcar::RunOptions ro = libraryOptions(o);
+  checkRange("jobs", jobs > 0 ? std::optional<double>(jobs) : std::nullopt, option_bounds::kJobs);
+  const studies::Suite suite = studies::loadSuite(resolveSuitePath(suite_name_or_path));
+  const EngineSettings settings = engineSettingsFor(o.closedform_variant);
+  py::gil_scoped_release release;
+  return studies::studyJson(runRegimes(suite, *v.p, ro, settings, jobs), suite).dump();
+}
+
 /// Writes DIR/timeseries.csv and DIR/summary.json of a run dict as `railcar run` does.
 std::string writeRun(const std::string& dir, py::array_t<double, py::array::c_style | py::array::forcecast> time,
                      py::array_t<double, py::array::c_style | py::array::forcecast> values,
@@ -393,6 +403,7 @@ PYBIND11_MODULE(_railcar, m) {
         py::arg("jobs"), py::arg("direction"));
   m.def("damping", &damping, py::arg("vehicle"), py::arg("frequency_hz"), py::arg("speed_mph"),
         py::arg("amplitude_in"));
+  m.def("regimes", &regimes, py::arg("suite"), py::arg("vehicle"), py::arg("options"), py::arg("jobs"));
   m.def("write_run", &writeRun, py::arg("dir"), py::arg("time"), py::arg("values"), py::arg("names"),
         py::arg("summary_json"));
   m.def("summary_keys", [] {

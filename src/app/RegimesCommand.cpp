@@ -31,15 +31,6 @@ constexpr int kExitPass = 0, kExitFail = 1, kExitError = 2;
 std::vector<std::string> regimesFolderEntries() { return {"results.json", "report.md", "figures", "worst_cases"}; }
 std::vector<std::string> regimesCompareEntries() { return {"compare.json", "compare.md", "figures"}; }
 
-std::string resolveSuitePath(const std::string& arg) {
-  if (fs::is_regular_file(arg)) return arg;
-  if (arg.find('/') == std::string::npos) {
-    const std::string p = modelsDirectory() + "/suites/" + arg + ".yaml";
-    if (fs::is_regular_file(p)) return p;
-  }
-  throw Error("--suite: expected a suite file or a name in " + modelsDirectory() + "/suites, got '" + arg + "'");
-}
-
 nlohmann::json readResults(const std::string& dir) {
   const std::string path = fs::is_directory(dir) ? dir + "/results.json" : dir;
   std::ifstream in(path);
