@@ -15,6 +15,7 @@ get_filename_component(RAILCAR_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
 set(SANITIZE -fsanitize=fuzzer,address,undefined,float-cast-overflow -fno-sanitize-recover=all)
 set(PARSER_SOURCES
   ${RAILCAR_ROOT}/src/core/DataDirectory.cpp
+  ${RAILCAR_ROOT}/src/core/InputSpelling.cpp
   ${RAILCAR_ROOT}/src/core/YamlReader.cpp
   ${RAILCAR_ROOT}/src/model/VehicleLoader.cpp
   ${RAILCAR_ROOT}/src/scenario/ScenarioLoader.cpp
