@@ -1,5 +1,7 @@
 #include "analysis/SweepVerification.h"
 
+#include "core/InputSpelling.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -33,9 +35,9 @@ double criticalValue(const SweepResult& r, const SweepRow& row) {
 
 SweepVerification verifySweep(const VehicleParameters& vehicle, const Scenario& scenario, const SweepResult& sweep,
                               const SweepOptions& options, int cases) {
-  RAILCAR_CHECK(cases >= 1, "sweep", "--verify-cases must be >= 1, got " + std::to_string(cases));
+  if (cases < 1) throw ArgumentError("verify_cases", "must be >= 1, got " + std::to_string(cases));
   if (sweep.direction != SweepDirection::Independent)
-    throw Error("--verify-with: verifies independent sweeps only (without --direction)");
+    throw ArgumentError("verify_with", "verifies independent sweeps only (without " + spellInput("direction") + ")");
   std::vector<const SweepRow*> rows;
   for (const SweepRow& r : sweep.rows) rows.push_back(&r);
   std::stable_sort(rows.begin(), rows.end(),

@@ -17,9 +17,9 @@
 
 #include "analysis/Modes.h"
 #include "app/CommonOptions.h"
-#include "app/OptionBounds.h"
-#include "app/ResultFolder.h"
-#include "app/RunReports.h"
+#include "railcar/OptionBounds.h"
+#include "output/ResultFolder.h"
+#include "railcar/Reports.h"
 #include "analysis/Spectrum.h"
 #include "analysis/Sweep.h"
 #include "analysis/SweepVerification.h"
@@ -360,17 +360,18 @@ int AnalysisCommands::State::runSweep() {
     progress = [&bar](double fraction, std::size_t done, std::size_t total) {
       bar.draw(done == total ? 1.0 : fraction, std::to_string(done) + "/" + std::to_string(total) + " runs");
     };
-  // both files in a temporary folder, moved into place together (app/ResultFolder.h)
+  // both files in a temporary folder, moved into place together (output/ResultFolder.h)
   ResultFolder folder(sw.out.empty() ? defaultOutputFolder("sweep-", scenario.name) : sw.out, sweepFolderEntries());
 
   const analysis::SweepResult r = analysis::runSweep(vehicle, scenario, speeds, o, progress);
-  nlohmann::json j = sweepReport(r, model, o.integrator.relative_tolerance);
+  nlohmann::json j = sweepReport(r, model.vehicle, model.scenario, o.integrator.relative_tolerance);
   std::optional<analysis::SweepVerification> verification;
   if (!sw.verify_with.empty()) {   // the worst cases again on the reference engine, at its own tolerance
     analysis::SweepOptions ov = o;
     ov.engine = sw.verify_with;
     ov.integrator = defaultIntegratorOptions(sw.verify_with);
     if (sw.rtol) ov.integrator = o.integrator;
+    ov.integrator.locate_events = sw.event_location;
     verification = analysis::verifySweep(vehicle, scenario, r, ov, sw.verify_cases);
     j["verification"] = analysis::verificationJson(*verification);
   }
@@ -402,7 +403,7 @@ int AnalysisCommands::State::runModes() {
                                   mo.angle_length_in);
   const analysis::ModesResult& r = m.modes;
   if (mo.json) {
-    const nlohmann::json j = modesReport(m, model);
+    const nlohmann::json j = modesReport(m, model.vehicle, model.scenario);
     std::cout << j.dump(2) << "\n";
     return 0;
   }

@@ -9,9 +9,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include "app/OptionBounds.h"
+#include "railcar/OptionBounds.h"
 #include "app/Plotting.h"
-#include "app/ResultFolder.h"
+#include "output/ResultFolder.h"
 #include "core/Error.h"
 #include "engines/EngineRegistry.h"
 #include "output/CsvWriter.h"
@@ -30,15 +30,6 @@ constexpr int kExitPass = 0, kExitFail = 1, kExitError = 2;
 
 std::vector<std::string> regimesFolderEntries() { return {"results.json", "report.md", "figures", "worst_cases"}; }
 std::vector<std::string> regimesCompareEntries() { return {"compare.json", "compare.md", "figures"}; }
-
-std::string resolveSuitePath(const std::string& arg) {
-  if (fs::is_regular_file(arg)) return arg;
-  if (arg.find('/') == std::string::npos) {
-    const std::string p = modelsDirectory() + "/suites/" + arg + ".yaml";
-    if (fs::is_regular_file(p)) return p;
-  }
-  throw Error("--suite: expected a suite file or a name in " + modelsDirectory() + "/suites, got '" + arg + "'");
-}
 
 nlohmann::json readResults(const std::string& dir) {
   const std::string path = fs::is_directory(dir) ? dir + "/results.json" : dir;
@@ -172,7 +163,7 @@ int runRegimesCommand(const RegimesOptions& o) {
     if (o.out.empty()) throw Error("regimes: --out DIR is required (the result folder)");
     return studyCommand(o);
   } catch (const std::exception& e) {
-    std::cerr << "railcar: error: " << e.what() << "\n";
+    std::cerr << "railcar: error: " << userMessage(e) << "\n";
     return kExitError;
   }
 }

@@ -1,5 +1,7 @@
 #include "compiled/CompiledModel.h"
 
+#include "core/InputSpelling.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -109,11 +111,12 @@ CompiledModel::CompiledModel(const VehicleParameters& v, const Scenario& scenari
   if (v.carbody.model != CarBodyModel::Rigid)
     throw InputError(v.source_file, "carbody.model",
                      std::string("the compiled engine models the rigid car body only, got ") +
-                         carBodyModelName(v.carbody.model) + " (use --engine simbody, or --carbody rigid)");
+                         carBodyModelName(v.carbody.model) + " (use " + spellInput("engine", "simbody") + ", or " +
+                         spellInput("carbody", "rigid") + ")");
   if (damping == DampingModel::FrictionWedge)
     throw InputError(v.source_file, "damping.model",
                      "the compiled engine takes viscous or coulomb damping; the stick-slip friction_wedge "
-                     "needs --engine simbody");
+                     "needs " + spellInput("engine", "simbody"));
   build(v, scenario, damping);
   freight_channels_ = !scenario.freight_elements.empty();
   for (const std::string& c : freightElementChannelNames(scenario)) channel_names_.push_back(c);
@@ -142,7 +145,7 @@ void CompiledModel::build(const VehicleParameters& v, const Scenario& scenario, 
   const std::vector<FreightElement> freight = freightElements(v, scenario);
   if (freight.size() != 1)
     throw Error("compiled: the scenario lists " + std::to_string(freight.size()) +
-                " freight elements; the compiled engine takes the paper's one (use --engine simbody)");
+                " freight elements; the compiled engine takes the paper's one (use " + spellInput("engine", "simbody") + ")");
   const FreightElement& f0 = freight.front();
 
   // ---- geometry (SimbodyModel::build, docs/simbody.md "Bodies and mobilizers")
