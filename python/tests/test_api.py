@@ -183,7 +183,7 @@ def test_bad_scenario_values_name_the_key(car):
 
 def test_bad_run_options_name_the_key(car):
     s = railcar.load_scenario("rocking", car, duration_s=0.1)
-    with pytest.raises(railcar.Error, match=r"engine: unknown engine 'adams' \(expected: closedform, simbody\)"):
+    with pytest.raises(railcar.Error, match=r"engine: unknown engine 'adams' \(expected: closedform, simbody, compiled\)"):
         railcar.run(car, s, engine="adams")
     with pytest.raises(railcar.Error, match="rtoll: not an option"):
         railcar.run(car, s, engine="closedform", rtoll=1e-6)
