@@ -118,7 +118,7 @@ std::pair<std::size_t, std::size_t> strayComma(const std::string& text) {
 /// Whether yaml-cpp finishes parsing `text`: yaml-cpp 0.7 loops for ever, allocating, on some
 /// malformed inputs with a ',' (strayComma() catches the common forms with a line and column;
 /// the fuzzer keeps finding others: `"x""["!,`, NUL bytes before a ','). The parse is tried
-/// first in a child process (fork) with a 1 GiB address-space limit and a 5 s limit; the
+/// first in a child process (fork) with a 1 GiB address-space limit and 1 s of CPU time; the
 /// loader then parses for real only text that is known to finish. Only text that may hold a ','
 /// outside comments is tried so (mayHoldCommaOutsideComments); the rest parses directly.
 bool parserFinishes(const std::string& text) {
@@ -132,15 +132,22 @@ bool parserFinishes(const std::string& text) {
     const rlimit limit{1ul << 30, 1ul << 30};
     setrlimit(RLIMIT_AS, &limit);
 #endif
+    // One CPU second (SIGXCPU, then SIGKILL at two): yaml-cpp parses the largest model files in
+    // milliseconds, and CPU time, unlike wall time, does not stretch on a loaded machine; no core
+    // file from the signal.
+    const rlimit no_core{0, 0};
+    setrlimit(RLIMIT_CORE, &no_core);
+    const rlimit cpu{1, 2};
+    setrlimit(RLIMIT_CPU, &cpu);
     try {
       (void)YAML::LoadAll(text);
     } catch (...) {
     }
     _exit(0);
   }
-  // A wall-clock deadline, not a count of 1-ms sleeps: on a loaded machine each sleep lasts longer
-  // and 5000 of them took over 12 s (the fuzzers' 10-s timeout fired on the guard itself).
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  // The child's CPU limit decides; this wall-clock deadline only backs it up (a child that waits
+  // instead of looping). A deadline, not a count of 1-ms sleeps, which under load took 12 s.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
   while (std::chrono::steady_clock::now() < deadline) {
     int status = 0;
     const pid_t r = waitpid(pid, &status, WNOHANG);
