@@ -3,7 +3,9 @@
 // regimes` (docs/regimes.md). A suite (studies::loadSuite: models/suites/*.yaml, schema
 // railcar-suite-1) lists regimes, each a speed range over a track perturbation judged against
 // criteria; the result is results.json's content (studies::studyJson).
+#include <functional>
 #include <string>
+#include <vector>
 
 #include "railcar/Run.h"
 #include "studies/RegimeStudy.h"
@@ -23,5 +25,40 @@ std::string resolveSuitePath(const std::string& name_or_path);
 studies::StudyResult runRegimes(const studies::Suite& suite, const VehicleParameters& vehicle,
                                 const RunOptions& options, const EngineSettings& settings = {}, int jobs = 0,
                                 const studies::StudyProgress& progress = {});
+
+/// The same study in three steps, for running its cases anywhere (a Dask worker: railcar.study
+/// in Python, docs/distributed.md): plan the cases (regime by regime in speed order), run any
+/// case by its index where the same suite and vehicle are loaded, assemble the outcomes in case
+/// order. assembleRegimes(planRegimes(...), [runRegimeCase(plan, i, ...) for every i], ...) equals
+/// runRegimes(...) (but for `jobs` and wall time). A case outcome travels as text:
+/// studies::caseOutcomeJson / studies::caseOutcomeFromJson. Throws as runRegimes.
+studies::StudyPlan planRegimes(const studies::Suite& suite, const VehicleParameters& vehicle, const RunOptions& options,
+                               const EngineSettings& settings = {});
+studies::CaseOutcome runRegimeCase(const studies::StudyPlan& plan, std::size_t i, const studies::Suite& suite,
+                                   const VehicleParameters& vehicle, const RunOptions& options,
+                                   const EngineSettings& settings = {}, bool keep_history = true);
+/// `jobs` and `wall_time_s` only label the result (results.json's "jobs", "wall_time_s").
+studies::StudyResult assembleRegimes(studies::StudyPlan plan, std::vector<studies::CaseOutcome> outcomes, int jobs,
+                                     double wall_time_s);
+
+/// The criterion channels (studies::criterionChannels) of a worst case's history, on its output
+/// grid: worst_cases/REGIME.csv of `railcar regimes --out`.
+TimeSeries worstCaseHistory(const TimeSeries& history);
+
+/// The folders entries of `railcar regimes --out` (results.json, report.md, figures, worst_cases).
+std::vector<std::string> regimesFolderEntries();
+
+/// Throws railcar::Error (input "out") if writeRegimesFolder(dir, ...) would refuse `dir` (a
+/// folder holding other files): checked before the runs.
+void checkRegimesFolder(const std::string& dir);
+
+/// Writes DIR/results.json (studies::studyJson), DIR/worst_cases/REGIME.csv, then calls
+/// `figures(folder)` on the folder being written (it may draw folder/figures; returns why figures
+/// are missing, "" when drawn), then DIR/report.md with that note: `railcar regimes --out DIR`'s
+/// folder, completely or not at all (output/ResultFolder.h); returns DIR. Needs each regime's
+/// worst history (runRegimeCase with keep_history). Throws railcar::Error (a folder of other
+/// files is refused).
+std::string writeRegimesFolder(const std::string& dir, const studies::StudyResult& r, const studies::Suite& suite,
+                               const std::function<std::string(const std::string& folder)>& figures);
 
 }  // namespace railcar

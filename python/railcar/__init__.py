@@ -22,7 +22,7 @@ __all__ = [
     "Error", "ArgumentError", "Vehicle", "Scenario", "RunResult", "SweepResult", "Comparison",
     "load_vehicle", "load_scenario", "run", "static", "modes", "compare", "sweep", "damping", "regimes",
     "engine_names", "scenario_names", "track_names", "models_directory", "summary_keys",
-    "study", "Case", "speed_cases", "seed_cases", "grid_cases",
+    "study", "Case", "speed_cases", "seed_cases", "grid_cases", "regime_cases", "RegimeCase",
 ]
 
 
@@ -391,11 +391,17 @@ def sweep(vehicle, scenario=None, speeds=(), engine="simbody", *, jobs=0, direct
     return SweepResult(json.loads(report), csv)
 
 
-def regimes(suite, vehicle=None, engine="simbody", *, jobs=0, closedform_variant=None, rtol=None):
+def regimes(suite, vehicle=None, engine="simbody", *, jobs=0, closedform_variant=None, rtol=None, client=None,
+            out=None):
     """Every regime x speed case of a suite (a suite file or a name in models/suites, e.g.
     "tangent_track") on the vehicle, judged against its criteria, as `railcar regimes`: the
     content of results.json (a dict; docs/regimes.md), the cases spread over `jobs` threads
-    (0: every core; the result does not depend on it)."""
+    (0: every core; the result does not depend on it), or over a dask.distributed.Client's
+    workers: study(regime_cases(...), client, out=out). out: also write the folder of
+    `railcar regimes --out` (without figures)."""
+    if client is not None or out is not None:
+        return study(regime_cases(suite, vehicle, engine, closedform_variant=closedform_variant, rtol=rtol), client,
+                     jobs=jobs or None, out=out)
     if vehicle is None:
         vehicle = load_vehicle()
     if not isinstance(vehicle, Vehicle):
@@ -415,4 +421,4 @@ def damping(vehicle=None, *, frequency_hz=None, speed_mph=None, amplitude_in=Non
                                        _number("speed_mph", speed_mph), _number("amplitude_in", amplitude_in)))
 
 
-from .study import Case, grid_cases, seed_cases, speed_cases, study  # noqa: E402  (needs the names above)
+from .study import Case, RegimeCase, grid_cases, regime_cases, seed_cases, speed_cases, study  # noqa: E402  (needs the names above)

@@ -119,24 +119,101 @@ def run_case(index, case, keep_series=False):
     return row, r.summary_json, series
 
 
-def _execute(cases, client, jobs, keep_series):
+@dataclasses.dataclass(frozen=True)
+class RegimeCase:
+    """One regime x speed case of a regime suite (railcar.regime_cases): run where it lands from
+    the suite file, the vehicle (loaded again from its file and overrides on a Dask worker), the
+    engine and options, by its index in the suite's plan."""
+    suite: str                              # the suite file
+    vehicle: object                         # a railcar.Vehicle
+    engine: str
+    options: tuple                          # ((regimes() keyword, value), ...): closedform_variant, rtol
+    index: int                              # in the plan: regime by regime, in speed order
+    regime: str
+    speed_mph: float
+
+    def _group(self):
+        return (self.suite, self.vehicle.path, tuple(sorted(self.vehicle.overrides.items())), self.engine, self.options)
+
+
+def regime_cases(suite, vehicle=None, engine="simbody", *, closedform_variant=None, rtol=None):
+    """The cases of a regime suite (a suite file or a name in models/suites) on the vehicle, in
+    results.json's order (regime by regime, in speed order): for railcar.study(cases, client).
+    Raises railcar.Error as railcar.regimes (a regime that cannot run names its file and key)."""
+    import railcar
+    if vehicle is None:
+        vehicle = railcar.load_vehicle()
+    if not isinstance(vehicle, railcar.Vehicle):
+        raise railcar.ArgumentError(f"vehicle: expected a railcar.Vehicle, got {vehicle!r}")
+    options = tuple((k, v) for k, v in (("closedform_variant", closedform_variant), ("rtol", rtol)) if v is not None)
+    path, plan = railcar._railcar.regime_cases(railcar._text("suite", suite), vehicle._h,
+                                               railcar._run_options(engine, dict(options)))
+    return [RegimeCase(path, vehicle, engine, options, i, regime, speed) for i, (regime, speed) in enumerate(plan)]
+
+
+def run_regime_case(case, keep_history=False):
+    """Runs one regime case where it lands (a thread or a Dask worker): its outcome's text (the
+    case's result and judgement, with keep_history the run's output-grid channels)."""
+    import railcar
+    try:
+        return railcar._railcar.regime_case(case.suite, case.vehicle._h,
+                                            railcar._run_options(case.engine, dict(case.options)), case.index,
+                                            keep_history)
+    except railcar.Error as e:
+        raise railcar.Error(f"case {case.index} ({case.regime} at {case.speed_mph} mph): {e}") from None
+
+
+def _map(function, cases, extra, client, jobs):
+    """function(case, extra) of every case in case order: on `jobs` local threads, or one Dask task
+    per case keyed by its index. Returns the results and the number of workers."""
     n = len(cases)
     if client is None:
-        workers = jobs or os.cpu_count() or 1
-        with ThreadPoolExecutor(max_workers=min(workers, max(n, 1))) as pool:
-            return list(pool.map(run_case, range(n), cases, [keep_series] * n))
+        workers = min(jobs or os.cpu_count() or 1, max(n, 1))
+        with ThreadPoolExecutor(max_workers=workers) as pool:
+            return list(pool.map(function, cases, [extra] * n)), workers
     # one task per case, keyed by its index: a case whose worker dies is run again elsewhere by the
     # scheduler (distributed's allowed-failures), and gathered once, in case order
     import dask.base
-    keys = [f"railcar-case-{i}-{dask.base.tokenize(c, keep_series)}" for i, c in enumerate(cases)]
-    futures = client.map(run_case, range(n), cases, [keep_series] * n, key=keys, pure=False)
-    return client.gather(futures)
+    keys = [f"railcar-case-{i}-{dask.base.tokenize(function.__name__, c, extra)}" for i, c in enumerate(cases)]
+    futures = client.map(function, cases, [extra] * n, key=keys, pure=False)
+    return client.gather(futures), min(sum(client.nthreads().values()), n)
+
+
+def _run_indexed(indexed_case, keep_series):
+    return run_case(indexed_case[0], indexed_case[1], keep_series)
+
+
+def _execute(cases, client, jobs, keep_series):
+    return _map(_run_indexed, list(enumerate(cases)), keep_series, client, jobs)[0]
+
+
+def _regime_study(cases, client, jobs, out):
+    """results.json's document (a dict) of a whole regime suite's cases, as railcar.regimes."""
+    import time
+    import railcar
+    first = cases[0]
+    if any(c._group() != first._group() or c.index != i for i, c in enumerate(cases)):
+        raise railcar.ArgumentError("cases: expected the whole list of one railcar.regime_cases(...) call, in its order")
+    options = railcar._run_options(first.engine, dict(first.options))
+    if out is not None:
+        out = os.fspath(out)
+        railcar._railcar.check_regimes_folder(out)   # a folder of other files is refused before the runs
+    start = time.monotonic()
+    outcomes, workers = _map(run_regime_case, cases, out is not None, client, jobs)
+    wall = time.monotonic() - start
+    doc = railcar._railcar.assemble_regimes(first.suite, first.vehicle._h, options, outcomes, workers, wall,
+                                            "" if out is None else out)
+    return json.loads(doc)
 
 
 def study(cases, client=None, *, out=None, jobs=None, keep_series=False):
     """Runs every case and gathers one pandas table, one row per case in the order given: the
     case's settings (overrides as vehicle.KEY, scenario.KEY) and the run's sweep metrics (the
     columns of `railcar sweep`'s sweep.csv, docs/analysis.md "Sweep outputs").
+
+    Regime cases (railcar.regime_cases(suite, ...), the whole list): the suite's study instead,
+    one task per case, assembled as railcar.regimes: results.json's document (a dict); out: the
+    folder of `railcar regimes --out` (results.json, report.md, worst_cases/; no figures).
 
     client: a dask.distributed.Client (cases run on its workers); None: local threads (`jobs`
     of them, default every core; the GIL is released during runs). out: also write the folder
@@ -148,6 +225,11 @@ def study(cases, client=None, *, out=None, jobs=None, keep_series=False):
     from . import ArgumentError
     if isinstance(cases, (str, bytes, dict)) or not hasattr(cases, "__iter__"):
         raise ArgumentError(f"cases: expected a list of railcar.Case or dicts, got {cases!r}")
+    cases = list(cases)
+    if cases and any(isinstance(c, RegimeCase) for c in cases):
+        if not all(isinstance(c, RegimeCase) for c in cases):
+            raise ArgumentError("cases: railcar.RegimeCase items cannot be mixed with other cases")
+        return _regime_study(cases, client, jobs, out)
     cases = [Case.of(c) for c in cases]
     results = _execute(cases, client, jobs, keep_series)
     table = pandas.DataFrame([row for row, _, _ in results])

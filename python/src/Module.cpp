@@ -318,6 +318,52 @@ std::string regimes(const std::string& suite_name_or_path, const Vehicle& v, con
   return studies::studyJson(runRegimes(suite, *v.p, ro, settings, jobs), suite).dump();
 }
 
+/// The suite file and its plan's cases as (regime, speed_mph), in case order (railcar.regime_cases).
+py::tuple regimeCases(const std::string& suite_name_or_path, const Vehicle& v, const RunOptions& o) {
+  const railcar::RunOptions ro = libraryOptions(o);
+  const std::string path = resolveSuitePath(suite_name_or_path);
+  const studies::Suite suite = studies::loadSuite(path);
+  const EngineSettings settings = engineSettingsFor(o.closedform_variant);
+  std::vector<std::pair<std::string, double>> cases;
+  {
+    py::gil_scoped_release release;
+    const studies::StudyPlan plan = planRegimes(suite, *v.p, ro, settings);
+    for (const studies::StudyCase& c : plan.cases) cases.emplace_back(suite.regimes[c.regime].name, c.scenario.speed_mph);
+  }
+  return py::make_tuple(path, cases);
+}
+
+/// Runs case `index` of the suite's plan where it lands (a thread, a Dask worker): its outcome's
+/// text (studies::caseOutcomeJson).
+std::string regimeCase(const std::string& suite_file, const Vehicle& v, const RunOptions& o, std::size_t index,
+                       bool keep_history) {
+  const railcar::RunOptions ro = libraryOptions(o);
+  const studies::Suite suite = studies::loadSuite(suite_file);
+  const EngineSettings settings = engineSettingsFor(o.closedform_variant);
+  py::gil_scoped_release release;
+  const studies::StudyPlan plan = planRegimes(suite, *v.p, ro, settings);
+  return studies::caseOutcomeJson(runRegimeCase(plan, index, suite, *v.p, ro, settings, keep_history));
+}
+
+/// results.json's document of the cases' outcomes (in case order); with `out`, also the folder
+/// `railcar regimes --out` writes (without figures).
+std::string assembleRegimesOf(const std::string& suite_file, const Vehicle& v, const RunOptions& o,
+                              const std::vector<std::string>& outcomes, int jobs, double wall_time_s,
+                              const std::string& out) {
+  const railcar::RunOptions ro = libraryOptions(o);
+  const studies::Suite suite = studies::loadSuite(suite_file);
+  const EngineSettings settings = engineSettingsFor(o.closedform_variant);
+  py::gil_scoped_release release;
+  std::vector<studies::CaseOutcome> xs;
+  for (const std::string& text : outcomes) xs.push_back(studies::caseOutcomeFromJson(text));
+  const studies::StudyResult r = assembleRegimes(planRegimes(suite, *v.p, ro, settings), std::move(xs), jobs, wall_time_s);
+  if (!out.empty())
+    writeRegimesFolder(out, r, suite, [](const std::string&) {
+      return std::string("figures are drawn by `railcar regimes` only (not by railcar.study)");
+    });
+  return studies::studyJson(r, suite).dump();
+}
+
 /// Writes DIR/timeseries.csv and DIR/summary.json of a run dict as `railcar run` does.
 std::string writeRun(const std::string& dir, py::array_t<double, py::array::c_style | py::array::forcecast> time,
                      py::array_t<double, py::array::c_style | py::array::forcecast> values,
@@ -404,6 +450,12 @@ PYBIND11_MODULE(_railcar, m) {
   m.def("damping", &damping, py::arg("vehicle"), py::arg("frequency_hz"), py::arg("speed_mph"),
         py::arg("amplitude_in"));
   m.def("regimes", &regimes, py::arg("suite"), py::arg("vehicle"), py::arg("options"), py::arg("jobs"));
+  m.def("regime_cases", &regimeCases, py::arg("suite"), py::arg("vehicle"), py::arg("options"));
+  m.def("regime_case", &regimeCase, py::arg("suite_file"), py::arg("vehicle"), py::arg("options"), py::arg("index"),
+        py::arg("keep_history"));
+  m.def("assemble_regimes", &assembleRegimesOf, py::arg("suite_file"), py::arg("vehicle"), py::arg("options"),
+        py::arg("outcomes"), py::arg("jobs"), py::arg("wall_time_s"), py::arg("out"));
+  m.def("check_regimes_folder", &checkRegimesFolder, py::arg("out"));
   m.def("write_run", &writeRun, py::arg("dir"), py::arg("time"), py::arg("values"), py::arg("names"),
         py::arg("summary_json"));
   m.def("summary_keys", [] {

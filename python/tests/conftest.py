@@ -34,3 +34,14 @@ def without_wall_time(doc):
     doc.get("run", {}).pop("wall_time_s", None)
     doc.pop("wall_time_s", None)
     return doc
+
+
+@pytest.fixture(scope="module")
+def cluster():
+    """A Dask LocalCluster of 2 worker processes (one thread each) and its client: (cluster, client)."""
+    distributed = pytest.importorskip("distributed")
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
+                                  scheduler_port=0, silence_logs=40) as c:
+        with distributed.Client(c, timeout="120s") as client:
+            client.wait_for_workers(2, timeout=300)
+            yield c, client

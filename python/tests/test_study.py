@@ -23,15 +23,6 @@ def monte_carlo(n, duration_s=1.0):
                               engine="closedform")
 
 
-@pytest.fixture(scope="module")
-def cluster():
-    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
-                                  scheduler_port=0, silence_logs=40) as c:
-        with distributed.Client(c, timeout="120s") as client:
-            client.wait_for_workers(2, timeout=300)
-            yield c, client
-
-
 def test_a_case_row_is_its_run(tmp_path):
     cases = monte_carlo(2)
     table = railcar.study(cases, jobs=2, out=str(tmp_path / "study"))

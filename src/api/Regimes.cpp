@@ -3,6 +3,10 @@
 
 #include <filesystem>
 
+#include "output/CsvWriter.h"
+#include "output/ResultFolder.h"
+#include "studies/RegimeReport.h"
+
 namespace railcar {
 
 std::string resolveSuitePath(const std::string& arg) {
@@ -15,15 +19,70 @@ std::string resolveSuitePath(const std::string& arg) {
   throw ArgumentError("suite", "expected a suite file or a name in " + modelsDirectory() + "/suites, got '" + arg + "'");
 }
 
-studies::StudyResult runRegimes(const studies::Suite& suite, const VehicleParameters& vehicle,
-                                const RunOptions& options, const EngineSettings& settings, int jobs,
-                                const studies::StudyProgress& progress) {
+namespace {
+
+studies::StudyOptions studyOptions(const RunOptions& options, const EngineSettings& settings, int jobs) {
   studies::StudyOptions so;
   so.engine = options.engine;
   so.engine_settings = settings;
   so.integrator = integratorOptionsFor(options);
   so.jobs = jobs;
-  return studies::runStudy(suite, vehicle, so, progress);
+  return so;
+}
+
+}  // namespace
+
+studies::StudyResult runRegimes(const studies::Suite& suite, const VehicleParameters& vehicle,
+                                const RunOptions& options, const EngineSettings& settings, int jobs,
+                                const studies::StudyProgress& progress) {
+  return studies::runStudy(suite, vehicle, studyOptions(options, settings, jobs), progress);
+}
+
+studies::StudyPlan planRegimes(const studies::Suite& suite, const VehicleParameters& vehicle, const RunOptions& options,
+                               const EngineSettings& settings) {
+  return studies::planStudy(suite, vehicle, studyOptions(options, settings, 1));
+}
+
+studies::CaseOutcome runRegimeCase(const studies::StudyPlan& plan, std::size_t i, const studies::Suite& suite,
+                                   const VehicleParameters& vehicle, const RunOptions& options,
+                                   const EngineSettings& settings, bool keep_history) {
+  return studies::runStudyCase(plan, i, suite, vehicle, studyOptions(options, settings, 1), keep_history);
+}
+
+studies::StudyResult assembleRegimes(studies::StudyPlan plan, std::vector<studies::CaseOutcome> outcomes, int jobs,
+                                     double wall_time_s) {
+  return studies::assembleStudy(std::move(plan), std::move(outcomes), jobs, wall_time_s);
+}
+
+TimeSeries worstCaseHistory(const TimeSeries& s) {
+  const std::vector<std::string>& names = studies::criterionChannels();
+  TimeSeries out(names);
+  std::vector<double> row(names.size());
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    for (std::size_t k = 0; k < row.size(); ++k) row[k] = s.column(names[k])[i];
+    out.append(s.time()[i], row);
+  }
+  return out;
+}
+
+std::vector<std::string> regimesFolderEntries() { return {"results.json", "report.md", "figures", "worst_cases"}; }
+
+void checkRegimesFolder(const std::string& dir) { ResultFolder check(dir, regimesFolderEntries()); }
+
+std::string writeRegimesFolder(const std::string& dir, const studies::StudyResult& r, const studies::Suite& suite,
+                               const std::function<std::string(const std::string& folder)>& figures) {
+  namespace fs = std::filesystem;
+  ResultFolder folder(dir, regimesFolderEntries());
+  const nlohmann::json j = studies::studyJson(r, suite);
+  writeTextFileAtomically(folder.file("results.json"), j.dump(2) + "\n");
+  fs::create_directories(folder.file("worst_cases"));
+  fs::create_directories(folder.file("figures"));
+  for (const studies::RegimeResult& g : r.regimes)
+    writeTimeSeriesCsv(worstCaseHistory(g.worst_history), folder.file("worst_cases/" + g.name + ".csv"));
+  const std::string note = figures(folder.file(""));
+  writeTextFileAtomically(folder.file("report.md"), studies::regimesReportMarkdown(j, note));
+  folder.commit();
+  return folder.destination();
 }
 
 }  // namespace railcar

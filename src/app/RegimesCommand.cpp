@@ -28,7 +28,6 @@ namespace {
 
 constexpr int kExitPass = 0, kExitFail = 1, kExitError = 2;
 
-std::vector<std::string> regimesFolderEntries() { return {"results.json", "report.md", "figures", "worst_cases"}; }
 std::vector<std::string> regimesCompareEntries() { return {"compare.json", "compare.md", "figures"}; }
 
 nlohmann::json readResults(const std::string& dir) {
@@ -40,17 +39,6 @@ nlohmann::json readResults(const std::string& dir) {
   } catch (const std::exception& e) {
     throw Error("--compare: " + path + " is not valid JSON: " + e.what());
   }
-}
-
-/// The criterion channels of the worst case, on its output grid.
-TimeSeries criterionHistory(const TimeSeries& s) {
-  TimeSeries out(studies::criterionChannels());
-  std::vector<double> row(studies::criterionChannels().size());
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    for (std::size_t k = 0; k < row.size(); ++k) row[k] = s.column(studies::criterionChannels()[k])[i];
-    out.append(s.time()[i], row);
-  }
-  return out;
 }
 
 /// Draws DIR/figures with `plot.py KIND DIR` unless disabled; "" when drawn, else why not.
@@ -93,8 +81,7 @@ int studyCommand(const RegimesOptions& o) {
   RunOptions ro;
   ro.engine = o.model.engine;
   ro.relative_tolerance = o.rtol;
-  // the destination is checked before the runs (a folder of other files is refused)
-  ResultFolder folder(o.out, regimesFolderEntries());
+  checkRegimesFolder(o.out);   // before the runs: a folder of other files is refused
   ProgressBar bar(o.quiet || o.json);
   const auto start = std::chrono::steady_clock::now();
   const studies::StudyResult r = runRegimes(suite, vehicle, ro, engineSettings(o.model), o.jobs, [&](std::size_t done, std::size_t total) {
@@ -106,14 +93,8 @@ int studyCommand(const RegimesOptions& o) {
     bar.draw(static_cast<double>(done) / static_cast<double>(total), suffix);
   });
   const nlohmann::json j = studies::studyJson(r, suite);
-  writeTextFileAtomically(folder.file("results.json"), j.dump(2) + "\n");
-  fs::create_directories(folder.file("worst_cases"));
-  fs::create_directories(folder.file("figures"));
-  for (const studies::RegimeResult& g : r.regimes)
-    writeTimeSeriesCsv(criterionHistory(g.worst_history), folder.file("worst_cases/" + g.name + ".csv"));
-  const std::string note = drawFigures("regimes", folder.file(""), o);
-  writeTextFileAtomically(folder.file("report.md"), studies::regimesReportMarkdown(j, note));
-  folder.commit();
+  const std::string destination =
+      writeRegimesFolder(o.out, r, suite, [&](const std::string& dir) { return drawFigures("regimes", dir, o); });
   if (o.json) {
     std::cout << j.dump(2) << "\n";
   } else {
@@ -130,7 +111,7 @@ int studyCommand(const RegimesOptions& o) {
       std::cout << "\n";
     }
     for (const studies::NotModeled& n : r.not_modeled) std::cout << "  " << n.regime << ": not modeled\n";
-    std::cout << "wrote " << folder.destination() << "/report.md\n";
+    std::cout << "wrote " << destination << "/report.md\n";
   }
   return r.pass ? kExitPass : kExitFail;
 }

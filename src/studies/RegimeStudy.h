@@ -67,9 +67,53 @@ StaticReference levelTrackReference(const Scenario& scenario, const VehicleParam
 /// Called (serialized) after each case with the cases done and the total.
 using StudyProgress = std::function<void(std::size_t done, std::size_t total)>;
 
-/// Checks what needs the vehicle (steady-state windows, the scenario of every case) before any
-/// run, then runs the cases. Throws railcar::Error (InputError naming the regime file and key
-/// for a regime that cannot run) and the first failing case's error in case order.
+/// One regime x speed case of a study: what it needs to run besides the suite, the vehicle and
+/// the study options.
+struct StudyCase {
+  std::size_t regime = 0;                         // index into Suite::regimes
+  std::size_t index = 0;                          // speed index within the regime
+  Scenario scenario;
+  RunControl control;
+};
+
+/// A study planned but not run: the result's header and regimes (every case at its speed, not
+/// yet run) and the cases, regime by regime in speed order (the order of results.json).
+struct StudyPlan {
+  StudyResult result;
+  std::vector<StudyCase> cases;
+};
+
+/// A case run and judged: what travels from the process that ran it to the one that assembles
+/// the study (caseOutcomeJson). `history` (the run's output-grid channels) is kept only when
+/// asked for; assembleStudy stores the worst case's as RegimeResult::worst_history.
+struct CaseOutcome {
+  CaseResult result;
+  TimeSeries history;
+};
+
+/// Plans every case and checks what needs the vehicle (steady-state windows, the scenario of
+/// every case, the engine name) before any run. Throws InputError naming the regime file and
+/// key for a regime that cannot run, railcar::Error for an unknown engine.
+StudyPlan planStudy(const Suite& suite, const VehicleParameters& vehicle, const StudyOptions& options);
+
+/// Runs and judges plan.cases[i] on its own engine (thread-safe; deterministic). Throws
+/// railcar::Error naming the regime file and speed.
+CaseOutcome runStudyCase(const StudyPlan& plan, std::size_t i, const Suite& suite, const VehicleParameters& vehicle,
+                         const StudyOptions& options, bool keep_history = true);
+
+/// The study of the plan's cases' outcomes (outcomes[i] of plan.cases[i]): each regime's verdict
+/// and worst case (normalized margin, then speed: independent of where and in which order the
+/// cases ran). `jobs` and `wall_time_s` label the result. Throws railcar::Error if the outcomes
+/// do not fit the plan.
+StudyResult assembleStudy(StudyPlan plan, std::vector<CaseOutcome> outcomes, int jobs, double wall_time_s);
+
+/// A case outcome as JSON text and back (every double round-trips exactly); the history goes
+/// with it only if kept. caseOutcomeFromJson throws railcar::Error on a text that is not one.
+std::string caseOutcomeJson(const CaseOutcome& outcome);
+CaseOutcome caseOutcomeFromJson(const std::string& text);
+
+/// planStudy, runStudyCase of every case over options.jobs threads, assembleStudy. Throws as
+/// planStudy and the first failing case's error in case order.
 StudyResult runStudy(const Suite& suite, const VehicleParameters& vehicle, const StudyOptions& options,
                      const StudyProgress& progress = {});
 
