@@ -9,6 +9,7 @@
 
 #include "core/Error.h"
 #include "core/Units.h"
+#include "core/PaperCoordinates.h"
 #include "model/EquilibriumHints.h"
 #include "model/SwitchingElements.h"
 #include "model/WedgeDamping.h"
@@ -26,10 +27,7 @@ using Eigen::Vector3d;
 using Vec = Eigen::Matrix<double, kN, 1>;
 
 enum BodyIndex : int { Car = 0, BolsterFront, BolsterRear, TruckFront, TruckRear, Freight };
-enum Q : int {
-  X1 = 0, Y1, Z1, PSI1, PHI1, ALPHA1, Z2, PSI2, PHI2, ALPHA2, Z3, PSI3, PHI3, ALPHA3,
-  X4, Z4, PSI4, PHI4, ALPHA4, X5, Z5, PSI5, PHI5, ALPHA5, X6, Y6, Z6
-};
+using namespace paper;   // X1..Z6: the paper's coordinate indices (core/PaperCoordinates.h)
 constexpr int kCoupled = 14;   // the car body and the bolsters share one mass block (q1..q14)
 constexpr int kInputCoupler = 16;
 
@@ -658,16 +656,8 @@ void CompiledModel::channels(double t, const Eigen::VectorXd& y, std::vector<dou
     const Vector3d a = ev.car_a + ev.car_alpha.cross(r) + ev.car_w.cross(ev.car_w.cross(r));
     in.t5000_accel_in_per_s2[k] = k < 2 ? a[2] : -a[0];
   }
-  in.cg_lateral_accel_in_per_s2 = ev.qdd[X1];
-  in.cg_vertical_accel_in_per_s2 = ev.qdd[Z1];
-  in.freight_accel_in_per_s2 = {ev.qdd[X6], ev.qdd[Y6], ev.qdd[Z6]};
-  in.kinetic_energy_in_lb = ev.kinetic_energy_in_lb;
-  in.potential_energy_in_lb = ev.potential_energy_in_lb;
-  in.dissipated_energy_in_lb = y.size() > 2 * kN ? y[2 * kN] : 0.0;
-  in.input_work_in_lb = y.size() > 2 * kN + 1 ? y[2 * kN + 1] : 0.0;
-  channels::assembleChannels(in, out);
-  if (freight_channels_)   // the scenario's one freight element by its name (scenario/FreightElements.h)
-    for (int k = 0; k < 3; ++k) out.push_back(ev.qdd[X6 + k] / units::kGravity_in_per_s2);
+  channels::assemblePaperStateChannels(in, ev.qdd.data(), ev.kinetic_energy_in_lb, ev.potential_energy_in_lb, y.data(),
+                                       static_cast<std::size_t>(y.size()), freight_channels_, out);
 }
 
 }  // namespace railcar::compiled

@@ -2,6 +2,7 @@
 
 #include "core/Error.h"
 #include "core/Units.h"
+#include "core/PaperCoordinates.h"
 #include "output/Channels.h"
 
 namespace railcar::channels {
@@ -82,6 +83,23 @@ void assembleChannels(const ChannelInputs& in, std::vector<double>& out) {
   if (out.size() != names.size())
     throw Error("channels: assembled " + std::to_string(out.size()) + " values for " +
                 std::to_string(names.size()) + " channels");
+}
+
+void assemblePaperStateChannels(ChannelInputs& in, const double* qdd, double kinetic_energy_in_lb,
+                                double potential_energy_in_lb, const double* y, std::size_t y_size,
+                                bool freight_channels, std::vector<double>& out) {
+  using namespace paper;
+  constexpr std::size_t kMechanical = 2 * kNumCoordinates;
+  in.cg_lateral_accel_in_per_s2 = qdd[X1];
+  in.cg_vertical_accel_in_per_s2 = qdd[Z1];
+  in.freight_accel_in_per_s2 = {qdd[X6], qdd[Y6], qdd[Z6]};
+  in.kinetic_energy_in_lb = kinetic_energy_in_lb;
+  in.potential_energy_in_lb = potential_energy_in_lb;
+  in.dissipated_energy_in_lb = y_size > kMechanical ? y[kMechanical] : 0.0;
+  in.input_work_in_lb = y_size > kMechanical + 1 ? y[kMechanical + 1] : 0.0;
+  assembleChannels(in, out);
+  if (freight_channels)
+    for (int k = 0; k < 3; ++k) out.push_back(qdd[X6 + k] / units::kGravity_in_per_s2);
 }
 
 }  // namespace railcar::channels

@@ -3,6 +3,7 @@
 // quantities. Both engines fill a ChannelInputs and call assembleChannels(),
 // so every channel means the same thing whichever engine computed it.
 #include <array>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -43,5 +44,15 @@ struct ChannelInputs {
 
 /// Fills `out` with the standard channels, in the order of standardNames().
 void assembleChannels(const ChannelInputs& in, std::vector<double>& out);
+
+/// The last part of channels() for the engines whose state is the paper's (closed form, compiled):
+/// sets the car body's CG and the freight's accelerations from `qdd` (27 values, paper order,
+/// in/s^2 and rad/s^2), the kinetic and potential energies given, the dissipated energy and the
+/// input work from the two accumulators after the 54 mechanical states of `y` (0 when `y` has
+/// none), calls assembleChannels(), then appends the freight element's three accelerations (g)
+/// when `freight_channels` (scenario/FreightElements.h: the scenario names its one element).
+void assemblePaperStateChannels(ChannelInputs& in, const double* qdd, double kinetic_energy_in_lb,
+                                double potential_energy_in_lb, const double* y, std::size_t y_size,
+                                bool freight_channels, std::vector<double>& out);
 
 }  // namespace railcar::channels

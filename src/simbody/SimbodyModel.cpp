@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/Error.h"
+#include "core/PaperCoordinates.h"
 #include "model/EquilibriumHints.h"
 #include "core/Units.h"
 #include "model/WedgeDamping.h"
@@ -34,11 +35,7 @@ using namespace SimTK;
 
 namespace {
 
-// Paper coordinate indices q1..q27 (docs/model.md).
-enum Q : int {
-  X1 = 0, Y1, Z1, PSI1, PHI1, ALPHA1, Z2, PSI2, PHI2, ALPHA2, Z3, PSI3, PHI3, ALPHA3,
-  X4, Z4, PSI4, PHI4, ALPHA4, X5, Z5, PSI5, PHI5, ALPHA5, X6, Y6, Z6
-};
+using namespace paper;   // X1..Z6: the paper's coordinate indices (core/PaperCoordinates.h)
 constexpr int bolsterBase(int i) { return Z2 + 4 * i; }   // z, psi, phi, alpha
 constexpr int truckBase(int i) { return X4 + 5 * i; }     // x, z, psi, phi, alpha
 
