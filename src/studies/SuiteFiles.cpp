@@ -8,6 +8,7 @@
 
 #include "analysis/Sweep.h"
 #include "core/NumberText.h"
+#include "core/Units.h"
 #include "output/Channels.h"
 #include "core/YamlReader.h"
 #include "scenario/ScenarioBounds.h"
@@ -174,14 +175,14 @@ std::vector<double> SpeedRange::speeds() const {
 double Regime::durationAt(double speed_mph) const {
   switch (run.mode) {
     case RunMode::Duration: return run.duration_s;
-    case RunMode::Distance: return run.distance_ft * 12.0 / (speed_mph * 17.6) + run.settle_s;   // 1 mph = 17.6 in/s
+    case RunMode::Distance: return run.distance_ft * units::kInPerFt / (speed_mph * units::kInPerSecPerMph) + run.settle_s;
     case RunMode::SteadyState: return run.max_duration_s;
   }
   return run.duration_s;
 }
 
 double Regime::shortestRun_s(double wavelength_in) const {
-  if (run.mode == RunMode::SteadyState) return (run.cycles + 1) * wavelength_in / (speeds.max_mph * 17.6);
+  if (run.mode == RunMode::SteadyState) return (run.cycles + 1) * wavelength_in / (speeds.max_mph * units::kInPerSecPerMph);
   return std::min(durationAt(speeds.min_mph), durationAt(speeds.max_mph));
 }
 
