@@ -323,10 +323,18 @@ void CompiledModel::build(const VehicleParameters& v, const Scenario& scenario, 
   const Vec zero = Vec::Zero();
   poses(zero, zero, P);
   for (Deflection& d : rows_)
-    if (!d.angular) d.pair.g_free = pairKinematics(d.pair, P).g;
+    if (!d.angular) {
+      d.pair.g_free = pairKinematics(d.pair, P).g;
+      d.point_a = pointIndex(d.pair.a, d.pair.pa);
+      d.point_b = pointIndex(d.pair.b, d.pair.pb);
+    }
 
   for (int r = 0; r < static_cast<int>(rows_.size()); ++r)
-    if (switchesAtZeroDeflection(rows_[r].name, v)) witness_rows_.push_back(r);
+    if (switchesAtZeroDeflection(rows_[r].name, v)) {
+      // witnesses() measures point pairs with vertical inputs only
+      RAILCAR_CHECK(!rows_[r].angular && rows_[r].input < 8, "compiled", "a switching deflection is angular or lateral");
+      witness_rows_.push_back(r);
+    }
   for (int c = 0; c < channels::kChannelElements; ++c) {
     const std::string name = channels::channelElementNames()[c];
     ChannelSource& src = channel_rows_[c];
@@ -339,6 +347,14 @@ void CompiledModel::build(const VehicleParameters& v, const Scenario& scenario, 
       src.a = deflectionIndex(name);
     }
   }
+}
+
+int CompiledModel::pointIndex(int body, const Eigen::Vector3d& p) {
+  for (int i = 0; i < static_cast<int>(points_.size()); ++i)
+    if (points_[i].body == body && points_[i].p == p) return i;
+  RAILCAR_CHECK(static_cast<int>(points_.size()) < kMaxPoints, "compiled", "too many element points");
+  points_.push_back({body, p});
+  return static_cast<int>(points_.size()) - 1;
 }
 
 int CompiledModel::deflectionIndex(const std::string& name) const {
@@ -393,6 +409,28 @@ CompiledModel::PairKinematics CompiledModel::pairKinematics(const PointPair& pp,
   return k;
 }
 
+void CompiledModel::pointKinematics(const Poses& P, bool velocities, PointKinematics& K) const {
+  // as pairKinematics: x = p_B + R_B p, v = v_B + w_B x (R_B p); ground points stand still
+  for (int i = 0; i < static_cast<int>(points_.size()); ++i) {
+    const BodyPoint& bp = points_[i];
+    if (bp.body == kGround) {
+      K.x[i] = bp.p;
+      K.v[i].setZero();
+      K.arm[i].setZero();
+      continue;
+    }
+    K.arm[i] = P.R[bp.body] * bp.p;
+    K.x[i] = P.p[bp.body] + K.arm[i];
+    if (velocities) K.v[i] = P.v[bp.body] + P.w[bp.body].cross(K.arm[i]);
+  }
+}
+
+double CompiledModel::pointPairDeflection(const Deflection& d, const Poses& P, const PointKinematics& K,
+                                          Vector3d& dir) const {
+  dir = d.pair.d == kGround ? d.pair.dir : Vector3d(P.R[d.pair.d] * d.pair.dir);
+  return d.offset + (dir.dot(K.x[d.point_b] - K.x[d.point_a]) - d.pair.g_free);
+}
+
 // ------------------------------------------------------------------ dynamics
 
 void CompiledModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
@@ -407,6 +445,8 @@ void CompiledModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& 
 
   // spatial forces on the bodies (ground frame; torques about the CGs, which are the body origins)
   Vector3d f[kNB], tau[kNB];
+  PointKinematics K;
+  pointKinematics(P, true, K);
   double V = 0.0, P_diss = 0.0, P_in = 0.0;
   for (int b = 0; b < kNB; ++b) {
     f[b] = gravity_on_ ? Vector3d(0, 0, -bodies_[b].mass * gravity_in_per_s2_) : Vector3d::Zero();
@@ -418,7 +458,7 @@ void CompiledModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& 
     const bool spring_on = element_on_[d.element] != 0;
     const bool damper_on = element_on_[d.damper_element >= 0 ? d.damper_element : d.element] != 0;
     double g = 0.0, gdot = 0.0;
-    PairKinematics k;
+    Vector3d dir = Vector3d::Zero(), r_ab = Vector3d::Zero();   // point pairs: direction d, separation pB - pA
     Vector3d n_T = Vector3d::Zero();   // angular springs: dg/dw_rel in the truck frame
     if (d.angular) {
       // theta = body-fixed X-Y-Z angles of R_TB (Simbody's convertRotationToBodyFixedXYZ); the
@@ -436,10 +476,11 @@ void CompiledModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& 
         n_T = -Vector3d(0.0, -s0 / c1, c0 / c1);
       }
       gdot = n_T.dot(R_GT.transpose() * (P.w[d.pair.b] - P.w[d.pair.a]));
-    } else {
-      k = pairKinematics(d.pair, P);
-      g = d.offset + k.g;
-      gdot = k.gdot;
+    } else {   // pairKinematics on the shared points: gdot = d . (vB - vA) + (w_D x d) . r
+      g = pointPairDeflection(d, P, K, dir);
+      r_ab = K.x[d.point_b] - K.x[d.point_a];
+      gdot = dir.dot(K.v[d.point_b] - K.v[d.point_a]);
+      if (d.pair.d != kGround) gdot += P.w[d.pair.d].cross(dir).dot(r_ab);
     }
     double w = 0.0, wdot = 0.0;   // the input's displacement along d and its rate
     if (d.input >= 0) {
@@ -477,16 +518,16 @@ void CompiledModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& 
       continue;
     }
     // PointPair::apply: -F d at pB, +F d at pA, the couple -F d x r on D when d turns with D
-    const Vector3d fB = -F * k.d;
+    const Vector3d fB = -F * dir;
     if (d.pair.b != kGround) {
       f[d.pair.b] += fB;
-      tau[d.pair.b] += k.armB.cross(fB);
+      tau[d.pair.b] += K.arm[d.point_b].cross(fB);
     }
     if (d.pair.a != kGround) {
       f[d.pair.a] -= fB;
-      tau[d.pair.a] -= k.armA.cross(fB);
+      tau[d.pair.a] -= K.arm[d.point_a].cross(fB);
     }
-    if (d.pair.d != kGround) tau[d.pair.d] += -F * k.d.cross(k.r);
+    if (d.pair.d != kGround) tau[d.pair.d] += -F * dir.cross(r_ab);
   }
 
   // Newton-Euler projected on the coordinates: M qdd = sum Jv^T (f - m av0) + Jw^T (tau - I aw0 - w x I w)
@@ -609,10 +650,19 @@ Eigen::VectorXd CompiledModel::staticEquilibrium(const RailInputs& inputs) {
 }
 
 void CompiledModel::witnesses(double t, const Eigen::VectorXd& y, Eigen::VectorXd& w) {
-  Evaluation ev;
-  evaluate(t, y.head(kN), y.segment(kN, kN), ev);
+  // the switching deflections alone (no velocities, forces or solve), as evaluate() measures them
+  Poses P;
+  const Vec q = y.head<kN>(), zero = Vec::Zero();
+  poses(q, zero, P);
+  PointKinematics K;
+  pointKinematics(P, false, K);
+  const RailInputs in = track_.at(t);
   w.resize(numWitnesses());
-  for (int i = 0; i < numWitnesses(); ++i) w[i] = ev.g[witness_rows_[i]];
+  for (int i = 0; i < numWitnesses(); ++i) {
+    const Deflection& d = rows_[witness_rows_[i]];
+    Vector3d dir;
+    w[i] = pointPairDeflection(d, P, K, dir) - (d.input >= 0 ? in.v[d.input] : 0.0);
+  }
 }
 
 void CompiledModel::setForceGroupEnabled(const std::string& name, bool enabled) {

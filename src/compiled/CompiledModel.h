@@ -68,6 +68,7 @@ struct Deflection {
   double f0 = 0.0;             // Coulomb F = f0 tanh(gdot / v_eps)
   int input = -1;              // rail input: vertical v[i] (0..7), lateral r[i] (8..15), coupler 16
   double input_sign = 1.0;     // w = sign * input (lateral: left rail -1, right +1)
+  int point_a = -1, point_b = -1;   // pair.a's and pair.b's point in the engine's point table
 };
 
 /// Everything computed at one (t, q, qd).
@@ -135,6 +136,24 @@ class CompiledModel : public Engine {
     double g = 0.0, gdot = 0.0;
   };
   PairKinematics pairKinematics(const PointPair& pp, const Poses& P) const;
+  /// One body point (or ground point) that one or more deflections measure at (the track's
+  /// vertical and lateral springs share theirs, so do each spring and its lateral spring):
+  /// its position and velocity are computed once per evaluation. (Summing the forces per point
+  /// before the arm's cross product saved nothing and changed the sums' order.)
+  struct BodyPoint {
+    int body = kGround;
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();   // in the body's frame (ground: the ground point)
+  };
+  static constexpr int kMaxPoints = 2 * kMaxRows;
+  /// The points at the poses: position, velocity (if `velocities`), arm R p from the body's CG.
+  struct PointKinematics {
+    Eigen::Vector3d x[kMaxPoints], v[kMaxPoints], arm[kMaxPoints];
+  };
+  void pointKinematics(const Poses& P, bool velocities, PointKinematics& K) const;
+  /// g (offset included, input not) and the direction d of point-pair row `d` at the points.
+  double pointPairDeflection(const Deflection& d, const Poses& P, const PointKinematics& K, Eigen::Vector3d& dir) const;
+  int pointIndex(int body, const Eigen::Vector3d& p);
+  std::vector<BodyPoint> points_;
   void build(const VehicleParameters& v, const Scenario& scenario, DampingModel damping);
   int addElement(const std::string& name);
   Deflection& addRow(int element, const std::string& name, const PointPair& pair);

@@ -13,6 +13,7 @@
 #include "compiled/CompiledModel.h"
 #include "core/Error.h"
 #include "engines/EngineRegistry.h"
+#include "model/SwitchingElements.h"
 #include "sim/ForceGroups.h"
 #include "support/ShippedModels.h"
 
@@ -196,6 +197,33 @@ TEST(CompiledEngine, ChannelsAtTheLastDerivativePointReuseItsEvaluation) {
   EXPECT_EQ(va, vb);
   a->channels(0.31, y, va);   // another point: evaluated anew
   EXPECT_EQ(a->evaluationCount(), before + 1);
+}
+
+TEST(CompiledEngine, WitnessesAreTheEvaluationsSwitchingDeflections) {
+  // witnesses() measures the switching deflections without forces or solve: the same values as a
+  // full evaluation's (bit for bit, rail inputs included), and it is no force evaluation
+  const auto c = loadShipped("rocking");
+  CompiledModel m(c.vehicle, c.scenario, c.vehicle.damping.model);
+  Eigen::VectorXd y = m.stateAtRest(m.staticEquilibrium(m.railInputs(2.0)));
+  for (int i = 0; i < kN; ++i) y[i] += 0.05 * std::sin(2.0 + i);   // bearings, gibs, springs closing
+  for (int i = 0; i < kN; ++i) y[kN + i] = 0.3 * std::cos(1.0 + i);
+  Evaluation ev;
+  m.evaluate(2.0, y.head(kN), y.segment(kN, kN), ev);
+  const long before = m.evaluationCount();
+  Eigen::VectorXd w;
+  m.witnesses(2.0, y, w);
+  EXPECT_EQ(m.evaluationCount(), before);
+  ASSERT_EQ(w.size(), m.numWitnesses());
+  int k = 0, negative = 0;
+  for (int r = 0; r < static_cast<int>(m.deflections().size()); ++r) {
+    if (!switchesAtZeroDeflection(m.deflections()[r].name, c.vehicle)) continue;
+    ASSERT_LT(k, w.size());
+    EXPECT_EQ(w[k], ev.g[r]) << m.deflections()[r].name;
+    negative += w[k] < 0.0;
+    ++k;
+  }
+  EXPECT_EQ(k, w.size());
+  EXPECT_GT(negative, 0);   // the state closes some clearances: the values are not all alike
 }
 
 TEST(CompiledEngine, DeclinesWhatItDoesNotModel) {
