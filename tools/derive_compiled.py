@@ -142,6 +142,13 @@ def generate():
         assigns += body_assignments(k, name, coords, p, R, w)
     exprs = [e for _, e in assigns]
     repl, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("t"), optimizations="basic")
+    # structural non-zeros of the Jacobians (an entry is zero for every state iff its expression is 0)
+    nonzero = [{"jv": [False] * (3 * MAXC), "jw": [False] * (3 * MAXC)} for _ in bs]
+    for (lhs, e) in assigns:
+        k = int(lhs[2:lhs.index("]")])
+        for J, tag in (("jv", ".Jv["), ("jw", ".Jw[")):
+            if tag in lhs:
+                nonzero[k][J][int(lhs[lhs.index(tag) + 4:-1])] = e != 0
     used = set()
     for _, e in repl:
         used |= e.free_symbols
@@ -170,6 +177,13 @@ def generate():
     h.append("/// The number of coordinates each body depends on, and their indices (paper order q1..q27).")
     h.append("inline constexpr int kBodyNumCoordinates[kNumBodies] = {%s};" %
              ", ".join(str(len(b[1])) for b in bs))
+    h.append("/// The entries of Jv and Jw that are not zero for every state (row-major 3 x %d, as")
+    h.append("/// BodyKinematics): the engine's projections skip the others at compile time.")
+    for nm, J in (("Jv", "jv"), ("Jw", "jw")):
+        h.append("inline constexpr bool k%sNonZero[kNumBodies][3 * kMaxBodyCoordinates] = {" % nm)
+        h.append("    " + ",\n    ".join(
+            "{%s}" % ", ".join("1" if nonzero[k][J][e] else "0" for e in range(3 * MAXC))
+            for k in range(len(bs))) + "};")
     rows = []
     for b in bs:
         ids = [str(idx[c]) for c in b[1]] + ["-1"] * (MAXC - len(b[1]))

@@ -1,9 +1,11 @@
 #include "compiled/CompiledModel.h"
+#include "compiled/BlockProjection.h"
 
 #include "core/InputSpelling.h"
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include <Eigen/Geometry>
 
@@ -18,6 +20,13 @@
 #include "sim/ForceGroups.h"
 #include "solver/StaticEquilibrium.h"
 
+// profiling builds (-DRAILCAR_COMPILED_PROFILE) keep the evaluation's parts apart
+#ifdef RAILCAR_COMPILED_PROFILE
+#define RAILCAR_PART __attribute__((noinline))
+#else
+#define RAILCAR_PART
+#endif
+
 namespace railcar::compiled {
 
 namespace {
@@ -28,79 +37,12 @@ using Vec = Eigen::Matrix<double, kN, 1>;
 
 enum BodyIndex : int { Car = 0, BolsterFront, BolsterRear, TruckFront, TruckRear, Freight };
 using namespace paper;   // X1..Z6: the paper's coordinate indices (core/PaperCoordinates.h)
-constexpr int kCoupled = 14;   // the car body and the bolsters share one mass block (q1..q14)
 constexpr int kInputCoupler = 16;
 
 /// Paper vector (x left, y forward, z up) -> Simbody's ground frame (src/simbody/Frames.h).
 Vector3d fromPaper(double x, double y, double z) { return Vector3d(-x, y, z); }
 const Vector3d kUp(0, 0, 1);
 const Vector3d kPaperLateral(-1, 0, 0);
-
-/// Adds one body's part of M and Q over its NB coordinates `idx`: m Jv^T Jv + Jw^T I Jw and
-/// Jv^T fv + Jw^T fw.
-template <int NB>
-void projectBody(const generated::BodyKinematics& kin, double mass, const Matrix3d& I, const Vector3d& fv,
-                 const Vector3d& fw, const int* idx, Eigen::Matrix<double, kN, kN>& M, Vec& Q) {
-  constexpr int C = generated::kMaxBodyCoordinates;
-  using J = Eigen::Matrix<double, 3, C, Eigen::RowMajor>;
-  const Eigen::Matrix<double, 3, NB> Jv = Eigen::Map<const J>(kin.Jv).template leftCols<NB>();
-  const Eigen::Matrix<double, 3, NB> Jw = Eigen::Map<const J>(kin.Jw).template leftCols<NB>();
-  // by hand, the lower triangle (Eigen's products at these sizes go through its GEMM kernels)
-  const Eigen::Matrix<double, 3, NB> IJw = I.lazyProduct(Jw);
-  for (int i = 0; i < NB; ++i) {
-    Q[idx[i]] += Jv.col(i).dot(fv) + Jw.col(i).dot(fw);
-    for (int j = 0; j <= i; ++j) {
-      const double m = mass * Jv.col(i).dot(Jv.col(j)) + Jw.col(i).dot(IJw.col(j));
-      M(idx[i], idx[j]) += m;
-      if (j != i) M(idx[j], idx[i]) += m;
-    }
-  }
-}
-
-/// x = M^-1 r on the N x N diagonal block of M at `base` (symmetric positive definite): Cholesky,
-/// fixed size (Eigen's LLT goes through its dynamic kernels at these sizes). False if not positive definite.
-template <int N>
-bool choleskySolve(const Eigen::Matrix<double, kN, kN>& M, int base, const Vec& r, Vec& x) {
-  // right-looking, column by column: the updates of one step are independent (no serial chain)
-  double A[N][N];   // A[j][i] = M(base + i, base + j), the lower triangle used
-#pragma GCC unroll 16
-  for (int j = 0; j < N; ++j)
-#pragma GCC unroll 16
-    for (int i = j; i < N; ++i) A[j][i] = M(base + i, base + j);
-  double inv_diag[N];
-#pragma GCC unroll 16
-  for (int j = 0; j < N; ++j) {
-    if (!(A[j][j] > 0.0)) return false;
-    const double l = std::sqrt(A[j][j]);
-    inv_diag[j] = 1.0 / l;
-#pragma GCC unroll 16
-    for (int i = j + 1; i < N; ++i) A[j][i] *= inv_diag[j];   // L(i, j)
-#pragma GCC unroll 16
-    for (int k = j + 1; k < N; ++k) {
-      const double ljk = A[j][k];
-#pragma GCC unroll 16
-      for (int i = k; i < N; ++i) A[k][i] -= A[j][i] * ljk;
-    }
-  }
-  double y[N];
-#pragma GCC unroll 16
-  for (int i = 0; i < N; ++i) y[i] = r[base + i];
-#pragma GCC unroll 16
-  for (int j = 0; j < N; ++j) {   // L y = r
-    y[j] *= inv_diag[j];
-#pragma GCC unroll 16
-    for (int i = j + 1; i < N; ++i) y[i] -= A[j][i] * y[j];
-  }
-#pragma GCC unroll 16
-  for (int j = N - 1; j >= 0; --j) {   // L^T x = y
-    y[j] *= inv_diag[j];
-#pragma GCC unroll 16
-    for (int i = 0; i < j; ++i) y[i] -= A[i][j] * y[j];
-  }
-#pragma GCC unroll 16
-  for (int i = 0; i < N; ++i) x[base + i] = y[i];
-  return true;
-}
 
 }  // namespace
 
@@ -530,11 +472,13 @@ void CompiledModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& 
     if (d.pair.d != kGround) tau[d.pair.d] += -F * dir.cross(r_ab);
   }
 
-  // Newton-Euler projected on the coordinates: M qdd = sum Jv^T (f - m av0) + Jw^T (tau - I aw0 - w x I w)
-  Eigen::Matrix<double, kN, kN> M = Eigen::Matrix<double, kN, kN>::Zero();
-  Vec Q = Vec::Zero();
+  // Newton-Euler projected on the coordinates: M qdd = sum Jv^T (f - m av0) + Jw^T (tau - I aw0 - w x I w),
+  // by blocks over the Jacobians' structural non-zeros (compiled/BlockProjection.h)
+  blocks::MassBlocks M;
+  M.clear();
   double T = 0.0;
-  for (int b = 0; b < kNB; ++b) {
+  auto project = [&](auto body_index) {
+    constexpr int b = decltype(body_index)::value;
     const generated::BodyKinematics& kin = P.kin[b];
     const Body& body = bodies_[b];
     const Matrix3d I = P.R[b] * body.inertia.asDiagonal() * P.R[b].transpose();
@@ -542,20 +486,21 @@ void CompiledModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& 
     const Vector3d fv = f[b] - body.mass * Vector3d(kin.av0[0], kin.av0[1], kin.av0[2]);
     const Vector3d fw = tau[b] - I * Vector3d(kin.aw0[0], kin.aw0[1], kin.aw0[2]) - P.w[b].cross(Iw);
     T += 0.5 * (body.mass * P.v[b].squaredNorm() + P.w[b].dot(Iw));
-    switch (generated::kBodyNumCoordinates[b]) {   // fixed-size products per body
-      case 6: projectBody<6>(kin, body.mass, I, fv, fw, generated::kBodyCoordinates[b], M, Q); break;
-      case 9: projectBody<9>(kin, body.mass, I, fv, fw, generated::kBodyCoordinates[b], M, Q); break;
-      case 5: projectBody<5>(kin, body.mass, I, fv, fw, generated::kBodyCoordinates[b], M, Q); break;
-      case 3: projectBody<3>(kin, body.mass, I, fv, fw, generated::kBodyCoordinates[b], M, Q); break;
-      default: throw Error("compiled: a body with " + std::to_string(generated::kBodyNumCoordinates[b]) + " coordinates");
-    }
-  }
-  // blocks: car body and bolsters (q1..q14), each truck's angles, the rest single masses
-  if (!choleskySolve<kCoupled>(M, 0, Q, ev.qdd) || !choleskySolve<3>(M, PSI4, Q, ev.qdd) ||
-      !choleskySolve<3>(M, PSI5, Q, ev.qdd))
+    blocks::BodyProjection<b> p{kin.Jv, kin.Jw, body.mass, {}, {fv[0], fv[1], fv[2]}, {fw[0], fw[1], fw[2]}, {}};
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) p.I[r][c] = I(r, c);
+    p.addTo(M);
+  };
+  project(std::integral_constant<int, Car>{});
+  project(std::integral_constant<int, BolsterFront>{});
+  project(std::integral_constant<int, BolsterRear>{});
+  project(std::integral_constant<int, TruckFront>{});
+  project(std::integral_constant<int, TruckRear>{});
+  project(std::integral_constant<int, Freight>{});
+  static_assert(kNB == 6, "one projection per body");
+  if (!blocks::solve(M, ev.qdd.data()))
     throw Error("compiled: the mass matrix is not positive definite at t = " + std::to_string(t) +
                 " s (check the vehicle's masses and inertias)");
-  for (int i : {X4, Z4, X5, Z5, X6, Y6, Z6}) ev.qdd[i] = Q[i] / M(i, i);
 
   // the car body's accelerations (channels): a = Jv qdd + Jv' qd, alpha = Jw qdd + Jw' qd
   {
