@@ -211,8 +211,8 @@ def generate():
     h.append("  double aw0[3];")
     h.append("};")
     h.append("")
-    h.append("/// The six bodies at (q, qd), paper coordinates and rates. Entries that are zero for every")
-    h.append("/// state are not written: `b` must come zeroed (they stay so).")
+    h.append("/// The six bodies at (q, qd), paper coordinates and rates. The entries of Jv and Jw that are")
+    h.append("/// zero for every state (kJvNonZero, kJwNonZero false) are not written: read only the others.")
     h.append("void bodyKinematics(const double* q, const double* qd, const Geometry& g, BodyKinematics* b);")
     h.append("")
     h.append("}  // namespace railcar::compiled::generated")
@@ -239,7 +239,7 @@ def generate():
     for s_, e in repl:
         c.append("  const double %s = %s;" % (s_, cxx(e)))
     for (lhs, _), r in zip(assigns, reduced):
-        if r != 0:
+        if r != 0 or (".Jv[" not in lhs and ".Jw[" not in lhs):
             c.append("  %s = %s;" % (lhs, cxx(r)))
     c.append("}")
     c.append("")

@@ -146,6 +146,26 @@ struct BodyProjection {
   void addTo(MassBlocks& M) { all(M, std::make_index_sequence<NB>{}); }
 };
 
+template <int B, bool Angular, int C>
+void jacobianColumnTimes(const double* J, const double* u, double (&out)[3]) {
+  constexpr const bool* nz = Angular ? gen::kJwNonZero[B] : gen::kJvNonZero[B];
+  const double uc = u[gen::kBodyCoordinates[B][C]];
+  if constexpr (nz[C]) out[0] += J[C] * uc;
+  if constexpr (nz[kC + C]) out[1] += J[kC + C] * uc;
+  if constexpr (nz[2 * kC + C]) out[2] += J[2 * kC + C] * uc;
+}
+template <int B, bool Angular, std::size_t... C>
+void jacobianTimes(const double* J, const double* u, double (&out)[3], std::index_sequence<C...>) {
+  (jacobianColumnTimes<B, Angular, static_cast<int>(C)>(J, u, out), ...);
+}
+/// out += J u over body B's coordinates, J = kin.Jv (Angular false) or kin.Jw, u in paper order
+/// (the body's velocity from qd, its acceleration from qdd), over the structural non-zeros only (the
+/// others are not written by generated::bodyKinematics).
+template <int B, bool Angular>
+void jacobianTimes(const double* J, const double* u, double (&out)[3]) {
+  jacobianTimes<B, Angular>(J, u, out, std::make_index_sequence<gen::kBodyNumCoordinates[B]>{});
+}
+
 /// x = A^-1 r for one symmetric positive definite block (lower triangle A[column][row]), Cholesky,
 /// fixed size, skipping the structural zeros `zero(row, column)` (which must not fill in). False if
 /// not positive definite.

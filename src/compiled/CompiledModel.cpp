@@ -307,24 +307,31 @@ int CompiledModel::deflectionIndex(const std::string& name) const {
 
 // ------------------------------------------------------------------ kinematics
 
+namespace {
+/// Body B's CG velocity and angular velocity, v = Jv qd, w = Jw qd.
+template <int B>
+void bodyVelocity(const generated::BodyKinematics& k, const double* qd, Vector3d& v, Vector3d& w) {
+  double vv[3] = {0.0, 0.0, 0.0}, ww[3] = {0.0, 0.0, 0.0};
+  blocks::jacobianTimes<B, false>(k.Jv, qd, vv);
+  blocks::jacobianTimes<B, true>(k.Jw, qd, ww);
+  v = Vector3d(vv[0], vv[1], vv[2]);
+  w = Vector3d(ww[0], ww[1], ww[2]);
+}
+template <std::size_t... B>
+void bodyVelocities(const generated::BodyKinematics* k, const double* qd, Vector3d* v, Vector3d* w,
+                    std::index_sequence<B...>) {
+  (bodyVelocity<static_cast<int>(B)>(k[B], qd, v[B], w[B]), ...);
+}
+}  // namespace
+
 void CompiledModel::poses(const Vec& q, const Vec& qd, Poses& P) const {
-  for (auto& k : P.kin) k = generated::BodyKinematics{};
   generated::bodyKinematics(q.data(), qd.data(), geometry_, P.kin);
   for (int b = 0; b < kNB; ++b) {
     const generated::BodyKinematics& k = P.kin[b];
     P.p[b] = Vector3d(k.p[0], k.p[1], k.p[2]);
     P.R[b] = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(k.R);
-    Vector3d v = Vector3d::Zero(), w = Vector3d::Zero();
-    for (int j = 0; j < generated::kBodyNumCoordinates[b]; ++j) {
-      const double u = qd[generated::kBodyCoordinates[b][j]];
-      for (int r = 0; r < 3; ++r) {
-        v[r] += k.Jv[generated::kMaxBodyCoordinates * r + j] * u;
-        w[r] += k.Jw[generated::kMaxBodyCoordinates * r + j] * u;
-      }
-    }
-    P.v[b] = v;
-    P.w[b] = w;
   }
+  bodyVelocities(P.kin, qd.data(), P.v, P.w, std::make_index_sequence<kNB>{});
 }
 
 CompiledModel::PairKinematics CompiledModel::pairKinematics(const PointPair& pp, const Poses& P) const {
@@ -505,16 +512,11 @@ void CompiledModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& 
   // the car body's accelerations (channels): a = Jv qdd + Jv' qd, alpha = Jw qdd + Jw' qd
   {
     const generated::BodyKinematics& kin = P.kin[Car];
-    Vector3d a(kin.av0[0], kin.av0[1], kin.av0[2]), al(kin.aw0[0], kin.aw0[1], kin.aw0[2]);
-    for (int j = 0; j < generated::kBodyNumCoordinates[Car]; ++j) {
-      const double u = ev.qdd[generated::kBodyCoordinates[Car][j]];
-      for (int r = 0; r < 3; ++r) {
-        a[r] += kin.Jv[generated::kMaxBodyCoordinates * r + j] * u;
-        al[r] += kin.Jw[generated::kMaxBodyCoordinates * r + j] * u;
-      }
-    }
-    ev.car_a = a;
-    ev.car_alpha = al;
+    double a[3] = {kin.av0[0], kin.av0[1], kin.av0[2]}, al[3] = {kin.aw0[0], kin.aw0[1], kin.aw0[2]};
+    blocks::jacobianTimes<Car, false>(kin.Jv, ev.qdd.data(), a);
+    blocks::jacobianTimes<Car, true>(kin.Jw, ev.qdd.data(), al);
+    ev.car_a = Vector3d(a[0], a[1], a[2]);
+    ev.car_alpha = Vector3d(al[0], al[1], al[2]);
     ev.car_w = P.w[Car];
     ev.car_R = P.R[Car];
   }
@@ -525,8 +527,10 @@ void CompiledModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& 
 }
 
 Eigen::Matrix<double, kN, kN> CompiledModel::massMatrix(const Eigen::Ref<const Eigen::VectorXd>& q) const {
-  // M = sum Jv^T m Jv + Jw^T I Jw (as evaluate())
+  // M = sum Jv^T m Jv + Jw^T I Jw, dense over all Jacobian entries (evaluate() takes the blocks and
+  // the structural non-zeros; this is the plain reference, e.g. for the tests against Simbody)
   Poses P;
+  for (auto& k : P.kin) k = generated::BodyKinematics{};   // the entries bodyKinematics leaves unwritten are 0
   const Vec qv = q.head<kN>(), zero = Vec::Zero();
   poses(qv, zero, P);
   Eigen::Matrix<double, kN, kN> M = Eigen::Matrix<double, kN, kN>::Zero();

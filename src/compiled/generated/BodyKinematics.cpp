@@ -259,8 +259,11 @@ void bodyKinematics(const double* q, const double* qd, const Geometry& g, BodyKi
   b[0].Jv[20] = 1;
   b[0].Jw[22] = t7;
   b[0].Jw[23] = -1;
+  b[0].av0[0] = 0;
   b[0].aw0[0] = -dalpha1*(dphi1*t12 + t14) - dphi1*t14*t7;
+  b[0].av0[1] = 0;
   b[0].aw0[1] = -dalpha1*(dphi1*t3 - t15) + dphi1*dpsi1*t4*t7;
+  b[0].av0[2] = 0;
   b[0].aw0[2] = dphi1*dpsi1*t2;
   b[1].p[0] = t0 + t17 - t19 + t34;
   b[1].p[1] = t37 + t40;
@@ -299,6 +302,7 @@ void bodyKinematics(const double* q, const double* qd, const Geometry& g, BodyKi
   b[1].aw0[0] = dalpha2*t94;
   b[1].av0[1] = -dalpha1*(dalpha1*t40 + t100 + t14*t54 - t49*t74 + t50*t69 + t50*t71) - dpsi1*(dalpha1*t55 + t101*t69 + t101*t71 + t102 + t15*t79 - t52*t68 - t68) + dz2*t97 - t91*(dphi2*t25*t64 - dpsi2*t99 + t36*t95 + t36*t96) - t92*(-dphi2*t99 + t59*t95 + t59*t96 + t64*t94) - t98;
   b[1].aw0[1] = dphi2*(dalpha2*t26 + t88) - t103*t88;
+  b[1].av0[2] = 0;
   b[1].aw0[2] = dphi2*(dalpha2*t36 - t70) + t103*t70;
   b[2].p[0] = r3*t104 - t114 - t19 - x1;
   b[2].p[1] = r3*t106*t115 - t116;
@@ -337,6 +341,7 @@ void bodyKinematics(const double* q, const double* qd, const Geometry& g, BodyKi
   b[2].aw0[0] = dalpha3*t145;
   b[2].av0[1] = -dalpha1*(-dalpha1*t116 + t100 + t124*t14 + t134*t50 + t136*t50 - t137*t49) - dpsi1*(dalpha1*t125 + t101*t134 + t101*t136 + t102 - t133*t52 - t133 + t138*t15) + dz3*t97 - t143*(dphi3*t106*t129 - dpsi3*t146 + t123*t95 + t123*t96) - t144*(-dphi3*t146 + t126*t95 + t126*t96 + t129*t145) - t98;
   b[2].aw0[1] = dphi3*(dalpha3*t107 + t140) - t140*t147;
+  b[2].av0[2] = 0;
   b[2].aw0[2] = dphi3*(dalpha3*t123 - t135) + t135*t147;
   b[3].p[0] = -x4;
   b[3].p[1] = d1;
@@ -358,8 +363,11 @@ void bodyKinematics(const double* q, const double* qd, const Geometry& g, BodyKi
   b[3].Jv[19] = 1;
   b[3].Jw[20] = -t154;
   b[3].Jw[22] = -t158;
+  b[3].av0[0] = 0;
   b[3].aw0[0] = dalpha4*dpsi4*t149;
+  b[3].av0[1] = 0;
   b[3].aw0[1] = dphi4*(dalpha4*t158 + t159) - t159*t160;
+  b[3].av0[2] = 0;
   b[3].aw0[2] = dphi4*(dalpha4*t157 - t161) + t160*t161;
   b[4].p[0] = -x5;
   b[4].p[1] = -d1;
@@ -381,18 +389,33 @@ void bodyKinematics(const double* q, const double* qd, const Geometry& g, BodyKi
   b[4].Jv[19] = 1;
   b[4].Jw[20] = -t168;
   b[4].Jw[22] = -t172;
+  b[4].av0[0] = 0;
   b[4].aw0[0] = dalpha5*dpsi5*t163;
+  b[4].av0[1] = 0;
   b[4].aw0[1] = dphi5*(dalpha5*t172 + t173) - t173*t174;
+  b[4].av0[2] = 0;
   b[4].aw0[2] = dphi5*(dalpha5*t171 - t175) + t174*t175;
   b[5].p[0] = -fx - x6;
   b[5].p[1] = fy + y6;
   b[5].p[2] = fz + hc + z6;
   b[5].R[0] = 1;
+  b[5].R[1] = 0;
+  b[5].R[2] = 0;
+  b[5].R[3] = 0;
   b[5].R[4] = 1;
+  b[5].R[5] = 0;
+  b[5].R[6] = 0;
+  b[5].R[7] = 0;
   b[5].R[8] = 1;
   b[5].Jv[0] = -1;
   b[5].Jv[10] = 1;
   b[5].Jv[20] = 1;
+  b[5].av0[0] = 0;
+  b[5].aw0[0] = 0;
+  b[5].av0[1] = 0;
+  b[5].aw0[1] = 0;
+  b[5].av0[2] = 0;
+  b[5].aw0[2] = 0;
 }
 
 }  // namespace railcar::compiled::generated

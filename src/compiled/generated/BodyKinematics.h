@@ -63,8 +63,8 @@ struct BodyKinematics {
   double aw0[3];
 };
 
-/// The six bodies at (q, qd), paper coordinates and rates. Entries that are zero for every
-/// state are not written: `b` must come zeroed (they stay so).
+/// The six bodies at (q, qd), paper coordinates and rates. The entries of Jv and Jw that are
+/// zero for every state (kJvNonZero, kJwNonZero false) are not written: read only the others.
 void bodyKinematics(const double* q, const double* qd, const Geometry& g, BodyKinematics* b);
 
 }  // namespace railcar::compiled::generated
