@@ -9,7 +9,7 @@
 // bolsters (14 x 14), each truck's angles (3 x 3), the rest single masses. The 14 x 14 block
 // is ordered front bolster's own z, psi, phi, alpha, rear bolster's own, then the car body's
 // six: the two bolsters do not couple, so that zero block stays zero in the Cholesky factor
-// (no fill-in; about 2/3 of the dense factorization's work).
+// (no fill-in: an envelope factorization, about 2/3 of the dense one's work).
 #include <cmath>
 #include <utility>
 
@@ -33,6 +33,8 @@ constexpr int positionOf(int i) {
 }
 /// The coupled block's structural zeros: front bolster's own coordinates against the rear's.
 constexpr bool coupledZero(int a, int b) { return (a < 4 && b >= 4 && b < 8) || (b < 4 && a >= 4 && a < 8); }
+/// Its envelope: the first column of row i that is not a structural zero.
+constexpr int firstCoupled(int i) { return i >= 4 && i < 8 ? 4 : 0; }
 
 constexpr bool anyV(int b, int c) { return gen::kJvNonZero[b][c] || gen::kJvNonZero[b][kC + c] || gen::kJvNonZero[b][2 * kC + c]; }
 constexpr bool anyW(int b, int c) { return gen::kJwNonZero[b][c] || gen::kJwNonZero[b][kC + c] || gen::kJwNonZero[b][2 * kC + c]; }
@@ -166,42 +168,42 @@ void jacobianTimes(const double* J, const double* u, double (&out)[3]) {
   jacobianTimes<B, Angular>(J, u, out, std::make_index_sequence<gen::kBodyNumCoordinates[B]>{});
 }
 
-/// x = A^-1 r for one symmetric positive definite block (lower triangle A[column][row]), Cholesky,
-/// fixed size, skipping the structural zeros `zero(row, column)` (which must not fill in). False if
-/// not positive definite.
-template <int N, typename Zero>
-bool choleskySolve(double (&A)[N][N], double (&y)[N], Zero zero) {
-  // right-looking, column by column: the updates of one step are independent (no serial chain)
+/// y = A^-1 y for one symmetric positive definite block (lower triangle A[column][row]): Cholesky
+/// A = L L^T over the envelope, row i's entries from column first(i) on (those left of it are
+/// zero and stay zero in L), fixed size. False if not positive definite.
+template <int N, typename First>
+bool choleskySolve(double (&A)[N][N], double (&y)[N], First first) {
+  // left-looking by rows: L(i, j) = (A(i, j) - sum_k L(i, k) L(j, k)) / L(j, j), k over both envelopes
   double inv_diag[N];
 #pragma GCC unroll 16
-  for (int j = 0; j < N; ++j) {
-    if (!(A[j][j] > 0.0)) return false;
-    inv_diag[j] = 1.0 / std::sqrt(A[j][j]);
+  for (int i = 0; i < N; ++i) {
+    const int fi = first(i);
 #pragma GCC unroll 16
-    for (int i = j + 1; i < N; ++i)
-      if (!zero(i, j)) A[j][i] *= inv_diag[j];   // L(i, j)
+    for (int j = fi; j < i; ++j) {
+      const int k0 = fi > first(j) ? fi : first(j);
+      double s = A[j][i];
 #pragma GCC unroll 16
-    for (int k = j + 1; k < N; ++k) {
-      if (zero(k, j)) continue;
-      const double ljk = A[j][k];
-#pragma GCC unroll 16
-      for (int i = k; i < N; ++i)
-        if (!zero(i, j)) A[k][i] -= A[j][i] * ljk;
+      for (int k = k0; k < j; ++k) s -= A[k][i] * A[k][j];
+      A[j][i] = s * inv_diag[j];
     }
+    double s = A[i][i];
+#pragma GCC unroll 16
+    for (int k = fi; k < i; ++k) s -= A[k][i] * A[k][i];
+    if (!(s > 0.0)) return false;
+    inv_diag[i] = 1.0 / std::sqrt(s);
   }
 #pragma GCC unroll 16
-  for (int j = 0; j < N; ++j) {   // L y = r
-    y[j] *= inv_diag[j];
+  for (int i = 0; i < N; ++i) {   // L z = y
+    double s = y[i];
 #pragma GCC unroll 16
-    for (int i = j + 1; i < N; ++i)
-      if (!zero(i, j)) y[i] -= A[j][i] * y[j];
+    for (int k = first(i); k < i; ++k) s -= A[k][i] * y[k];
+    y[i] = s * inv_diag[i];
   }
 #pragma GCC unroll 16
-  for (int j = N - 1; j >= 0; --j) {   // L^T x = y
+  for (int j = N - 1; j >= 0; --j) {   // L^T x = z
     y[j] *= inv_diag[j];
 #pragma GCC unroll 16
-    for (int i = 0; i < j; ++i)
-      if (!zero(j, i)) y[i] -= A[i][j] * y[j];
+    for (int i = first(j); i < j; ++i) y[i] -= A[i][j] * y[j];
   }
   return true;
 }
@@ -210,12 +212,12 @@ bool choleskySolve(double (&A)[N][N], double (&y)[N], Zero zero) {
 inline bool solve(MassBlocks& M, double* qdd) {
   double y[kCoupledSize];
   for (int i = 0; i < kCoupledSize; ++i) y[positionOf(i)] = M.Q[i];
-  if (!choleskySolve<kCoupledSize>(M.A, y, [](int a, int b) { return coupledZero(a, b); })) return false;
+  if (!choleskySolve<kCoupledSize>(M.A, y, [](int i) { return firstCoupled(i); })) return false;
   for (int i = 0; i < kCoupledSize; ++i) qdd[i] = y[positionOf(i)];
   for (int t = 0; t < 2; ++t) {
     const int base = t == 0 ? paper::PSI4 : paper::PSI5;
     double z[3] = {M.Q[base], M.Q[base + 1], M.Q[base + 2]};
-    if (!choleskySolve<3>(M.T[t], z, [](int, int) { return false; })) return false;
+    if (!choleskySolve<3>(M.T[t], z, [](int) { return 0; })) return false;
     for (int i = 0; i < 3; ++i) qdd[base + i] = z[i];
   }
   for (int i = 0; i < kN; ++i)
