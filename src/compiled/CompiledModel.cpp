@@ -374,10 +374,11 @@ void CompiledModel::pointKinematics(const Poses& P, bool velocities, PointKinema
   }
 }
 
-double CompiledModel::pointPairDeflection(const Deflection& d, const Poses& P, const PointKinematics& K,
-                                          Vector3d& dir) const {
+inline double CompiledModel::pointPairDeflection(const Deflection& d, const Poses& P, const PointKinematics& K,
+                                                 Vector3d& dir, Vector3d& r) const {
   dir = d.pair.d == kGround ? d.pair.dir : Vector3d(P.R[d.pair.d] * d.pair.dir);
-  return d.offset + (dir.dot(K.x[d.point_b] - K.x[d.point_a]) - d.pair.g_free);
+  r = K.x[d.point_b] - K.x[d.point_a];
+  return d.offset + (dir.dot(r) - d.pair.g_free);
 }
 
 // ------------------------------------------------------------------ dynamics
@@ -404,8 +405,7 @@ void CompiledModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& 
   }
   for (int r = 0; r < static_cast<int>(rows_.size()); ++r) {
     const Deflection& d = rows_[r];
-    const bool spring_on = element_on_[d.element] != 0;
-    const bool damper_on = element_on_[d.damper_element >= 0 ? d.damper_element : d.element] != 0;
+    const bool spring_on = d.spring_on, damper_on = d.damper_on;
     double g = 0.0, gdot = 0.0;
     Vector3d dir = Vector3d::Zero(), r_ab = Vector3d::Zero();   // point pairs: direction d, separation pB - pA
     Vector3d n_T = Vector3d::Zero();   // angular springs: dg/dw_rel in the truck frame
@@ -426,8 +426,7 @@ void CompiledModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& 
       }
       gdot = n_T.dot(R_GT.transpose() * (P.w[d.pair.b] - P.w[d.pair.a]));
     } else {   // pairKinematics on the shared points: gdot = d . (vB - vA) + (w_D x d) . r
-      g = pointPairDeflection(d, P, K, dir);
-      r_ab = K.x[d.point_b] - K.x[d.point_a];
+      g = pointPairDeflection(d, P, K, dir, r_ab);
       gdot = dir.dot(K.v[d.point_b] - K.v[d.point_a]);
       if (d.pair.d != kGround) gdot += P.w[d.pair.d].cross(dir).dot(r_ab);
     }
@@ -609,8 +608,8 @@ void CompiledModel::witnesses(double t, const Eigen::VectorXd& y, Eigen::VectorX
   w.resize(numWitnesses());
   for (int i = 0; i < numWitnesses(); ++i) {
     const Deflection& d = rows_[witness_rows_[i]];
-    Vector3d dir;
-    w[i] = pointPairDeflection(d, P, K, dir) - (d.input >= 0 ? in.v[d.input] : 0.0);
+    Vector3d dir, r;
+    w[i] = pointPairDeflection(d, P, K, dir, r) - (d.input >= 0 ? in.v[d.input] : 0.0);
   }
 }
 
@@ -631,6 +630,10 @@ void CompiledModel::setForceGroupEnabled(const std::string& name, bool enabled) 
       }
   if (matched == 0)
     throw Error(std::string("compiled: force group '") + forceGroupName(group) + "' matches no element");
+  for (Deflection& d : rows_) {
+    d.spring_on = element_on_[d.element] != 0;
+    d.damper_on = element_on_[d.damper_element >= 0 ? d.damper_element : d.element] != 0;
+  }
 }
 
 void CompiledModel::channels(double t, const Eigen::VectorXd& y, std::vector<double>& out) {

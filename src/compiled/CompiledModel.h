@@ -69,6 +69,7 @@ struct Deflection {
   int input = -1;              // rail input: vertical v[i] (0..7), lateral r[i] (8..15), coupler 16
   double input_sign = 1.0;     // w = sign * input (lateral: left rail -1, right +1)
   int point_a = -1, point_b = -1;   // pair.a's and pair.b's point in the engine's point table
+  bool spring_on = true, damper_on = true;   // its elements' force groups (setForceGroupEnabled)
 };
 
 /// Everything computed at one (t, q, qd).
@@ -150,8 +151,9 @@ class CompiledModel : public Engine {
     Eigen::Vector3d x[kMaxPoints], v[kMaxPoints], arm[kMaxPoints];
   };
   void pointKinematics(const Poses& P, bool velocities, PointKinematics& K) const;
-  /// g (offset included, input not) and the direction d of point-pair row `d` at the points.
-  double pointPairDeflection(const Deflection& d, const Poses& P, const PointKinematics& K, Eigen::Vector3d& dir) const;
+  /// g (offset included, input not), the direction d and the separation pB - pA of point-pair row `d`.
+  double pointPairDeflection(const Deflection& d, const Poses& P, const PointKinematics& K, Eigen::Vector3d& dir,
+                             Eigen::Vector3d& r) const;
   int pointIndex(int body, const Eigen::Vector3d& p);
   std::vector<BodyPoint> points_;
   void build(const VehicleParameters& v, const Scenario& scenario, DampingModel damping);
