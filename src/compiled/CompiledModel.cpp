@@ -269,6 +269,12 @@ void CompiledModel::build(const VehicleParameters& v, const Scenario& scenario, 
       d.pair.g_free = pairKinematics(d.pair, P).g;
       d.point_a = pointIndex(d.pair.a, d.pair.pa);
       d.point_b = pointIndex(d.pair.b, d.pair.pb);
+      if (d.pair.d != kGround) {
+        auto same = [&d](const BodyPoint& e) { return e.body == d.pair.d && e.p == d.pair.dir; };
+        auto it = std::find_if(directions_.begin(), directions_.end(), same);
+        d.direction = static_cast<int>(it - directions_.begin());
+        if (it == directions_.end()) directions_.push_back({d.pair.d, d.pair.dir});
+      }
     }
 
   for (int r = 0; r < static_cast<int>(rows_.size()); ++r)
@@ -372,11 +378,16 @@ void CompiledModel::pointKinematics(const Poses& P, bool velocities, PointKinema
     K.x[i] = P.p[bp.body] + K.arm[i];
     if (velocities) K.v[i] = P.v[bp.body] + P.w[bp.body].cross(K.arm[i]);
   }
+  for (int i = 0; i < static_cast<int>(directions_.size()); ++i) {
+    const BodyPoint& e = directions_[i];
+    K.dir[i] = P.R[e.body] * e.p;
+    if (velocities) K.w_x_dir[i] = P.w[e.body].cross(K.dir[i]);
+  }
 }
 
-inline double CompiledModel::pointPairDeflection(const Deflection& d, const Poses& P, const PointKinematics& K,
+inline double CompiledModel::pointPairDeflection(const Deflection& d, const PointKinematics& K,
                                                  Vector3d& dir, Vector3d& r) const {
-  dir = d.pair.d == kGround ? d.pair.dir : Vector3d(P.R[d.pair.d] * d.pair.dir);
+  dir = d.direction < 0 ? d.pair.dir : K.dir[d.direction];
   r = K.x[d.point_b] - K.x[d.point_a];
   return d.offset + (dir.dot(r) - d.pair.g_free);
 }
@@ -426,9 +437,9 @@ void CompiledModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& 
       }
       gdot = n_T.dot(R_GT.transpose() * (P.w[d.pair.b] - P.w[d.pair.a]));
     } else {   // pairKinematics on the shared points: gdot = d . (vB - vA) + (w_D x d) . r
-      g = pointPairDeflection(d, P, K, dir, r_ab);
+      g = pointPairDeflection(d, K, dir, r_ab);
       gdot = dir.dot(K.v[d.point_b] - K.v[d.point_a]);
-      if (d.pair.d != kGround) gdot += P.w[d.pair.d].cross(dir).dot(r_ab);
+      if (d.direction >= 0) gdot += K.w_x_dir[d.direction].dot(r_ab);
     }
     double w = 0.0, wdot = 0.0;   // the input's displacement along d and its rate
     if (d.input >= 0) {
@@ -609,7 +620,7 @@ void CompiledModel::witnesses(double t, const Eigen::VectorXd& y, Eigen::VectorX
   for (int i = 0; i < numWitnesses(); ++i) {
     const Deflection& d = rows_[witness_rows_[i]];
     Vector3d dir, r;
-    w[i] = pointPairDeflection(d, P, K, dir, r) - (d.input >= 0 ? in.v[d.input] : 0.0);
+    w[i] = pointPairDeflection(d, K, dir, r) - (d.input >= 0 ? in.v[d.input] : 0.0);
   }
 }
 

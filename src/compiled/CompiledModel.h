@@ -69,6 +69,7 @@ struct Deflection {
   int input = -1;              // rail input: vertical v[i] (0..7), lateral r[i] (8..15), coupler 16
   double input_sign = 1.0;     // w = sign * input (lateral: left rail -1, right +1)
   int point_a = -1, point_b = -1;   // pair.a's and pair.b's point in the engine's point table
+  int direction = -1;                // d's entry in the table of body-fixed directions (-1: fixed in ground)
   bool spring_on = true, damper_on = true;   // its elements' force groups (setForceGroupEnabled)
 };
 
@@ -149,13 +150,15 @@ class CompiledModel : public Engine {
   /// The points at the poses: position, velocity (if `velocities`), arm R p from the body's CG.
   struct PointKinematics {
     Eigen::Vector3d x[kMaxPoints], v[kMaxPoints], arm[kMaxPoints];
+    Eigen::Vector3d dir[kMaxRows], w_x_dir[kMaxRows];   // body-fixed directions R_D d and w_D x (R_D d)
   };
   void pointKinematics(const Poses& P, bool velocities, PointKinematics& K) const;
   /// g (offset included, input not), the direction d and the separation pB - pA of point-pair row `d`.
-  double pointPairDeflection(const Deflection& d, const Poses& P, const PointKinematics& K, Eigen::Vector3d& dir,
+  double pointPairDeflection(const Deflection& d, const PointKinematics& K, Eigen::Vector3d& dir,
                              Eigen::Vector3d& r) const;
   int pointIndex(int body, const Eigen::Vector3d& p);
   std::vector<BodyPoint> points_;
+  std::vector<BodyPoint> directions_;   // the distinct body-fixed directions (body, d in its frame)
   void build(const VehicleParameters& v, const Scenario& scenario, DampingModel damping);
   int addElement(const std::string& name);
   Deflection& addRow(int element, const std::string& name, const PointPair& pair);
