@@ -648,10 +648,9 @@ void CompiledModel::setForceGroupEnabled(const std::string& name, bool enabled) 
 }
 
 void CompiledModel::channels(double t, const Eigen::VectorXd& y, std::vector<double>& out) {
-  Evaluation fresh;
   const bool reuse = isLastDerivativePoint(t, y);   // a step's end: its last stage's evaluation
-  if (!reuse) evaluate(t, y.head(kN), y.segment(kN, kN), fresh);
-  const Evaluation& ev = reuse ? last_ : fresh;
+  if (!reuse) evaluate(t, y.head(kN), y.segment(kN, kN), sample_);
+  const Evaluation& ev = reuse ? last_ : sample_;
   channels::ChannelInputs in;
   for (int i = 0; i < kN; ++i) in.q[i] = ev.q[i];
   for (int c = 0; c < channels::kChannelElements; ++c) {

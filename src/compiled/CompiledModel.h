@@ -188,6 +188,7 @@ class CompiledModel : public Engine {
   Eigen::VectorXd last_y_;
   bool last_valid_ = false;
   bool isLastDerivativePoint(double t, const Eigen::VectorXd& y) const;
+  Evaluation sample_;   // channels()' own evaluation where it cannot reuse last_ (kept: no zeroing per call)
 };
 
 }  // namespace railcar::compiled
