@@ -20,13 +20,6 @@
 #include "sim/ForceGroups.h"
 #include "solver/StaticEquilibrium.h"
 
-// profiling builds (-DRAILCAR_COMPILED_PROFILE) keep the evaluation's parts apart
-#ifdef RAILCAR_COMPILED_PROFILE
-#define RAILCAR_PART __attribute__((noinline))
-#else
-#define RAILCAR_PART
-#endif
-
 namespace railcar::compiled {
 
 namespace {
