@@ -1,9 +1,11 @@
 #include "compiled/CompiledModel.h"
+#include "compiled/BlockProjection.h"
 
 #include "core/InputSpelling.h"
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include <Eigen/Geometry>
 
@@ -28,79 +30,12 @@ using Vec = Eigen::Matrix<double, kN, 1>;
 
 enum BodyIndex : int { Car = 0, BolsterFront, BolsterRear, TruckFront, TruckRear, Freight };
 using namespace paper;   // X1..Z6: the paper's coordinate indices (core/PaperCoordinates.h)
-constexpr int kCoupled = 14;   // the car body and the bolsters share one mass block (q1..q14)
 constexpr int kInputCoupler = 16;
 
 /// Paper vector (x left, y forward, z up) -> Simbody's ground frame (src/simbody/Frames.h).
 Vector3d fromPaper(double x, double y, double z) { return Vector3d(-x, y, z); }
 const Vector3d kUp(0, 0, 1);
 const Vector3d kPaperLateral(-1, 0, 0);
-
-/// Adds one body's part of M and Q over its NB coordinates `idx`: m Jv^T Jv + Jw^T I Jw and
-/// Jv^T fv + Jw^T fw.
-template <int NB>
-void projectBody(const generated::BodyKinematics& kin, double mass, const Matrix3d& I, const Vector3d& fv,
-                 const Vector3d& fw, const int* idx, Eigen::Matrix<double, kN, kN>& M, Vec& Q) {
-  constexpr int C = generated::kMaxBodyCoordinates;
-  using J = Eigen::Matrix<double, 3, C, Eigen::RowMajor>;
-  const Eigen::Matrix<double, 3, NB> Jv = Eigen::Map<const J>(kin.Jv).template leftCols<NB>();
-  const Eigen::Matrix<double, 3, NB> Jw = Eigen::Map<const J>(kin.Jw).template leftCols<NB>();
-  // by hand, the lower triangle (Eigen's products at these sizes go through its GEMM kernels)
-  const Eigen::Matrix<double, 3, NB> IJw = I.lazyProduct(Jw);
-  for (int i = 0; i < NB; ++i) {
-    Q[idx[i]] += Jv.col(i).dot(fv) + Jw.col(i).dot(fw);
-    for (int j = 0; j <= i; ++j) {
-      const double m = mass * Jv.col(i).dot(Jv.col(j)) + Jw.col(i).dot(IJw.col(j));
-      M(idx[i], idx[j]) += m;
-      if (j != i) M(idx[j], idx[i]) += m;
-    }
-  }
-}
-
-/// x = M^-1 r on the N x N diagonal block of M at `base` (symmetric positive definite): Cholesky,
-/// fixed size (Eigen's LLT goes through its dynamic kernels at these sizes). False if not positive definite.
-template <int N>
-bool choleskySolve(const Eigen::Matrix<double, kN, kN>& M, int base, const Vec& r, Vec& x) {
-  // right-looking, column by column: the updates of one step are independent (no serial chain)
-  double A[N][N];   // A[j][i] = M(base + i, base + j), the lower triangle used
-#pragma GCC unroll 16
-  for (int j = 0; j < N; ++j)
-#pragma GCC unroll 16
-    for (int i = j; i < N; ++i) A[j][i] = M(base + i, base + j);
-  double inv_diag[N];
-#pragma GCC unroll 16
-  for (int j = 0; j < N; ++j) {
-    if (!(A[j][j] > 0.0)) return false;
-    const double l = std::sqrt(A[j][j]);
-    inv_diag[j] = 1.0 / l;
-#pragma GCC unroll 16
-    for (int i = j + 1; i < N; ++i) A[j][i] *= inv_diag[j];   // L(i, j)
-#pragma GCC unroll 16
-    for (int k = j + 1; k < N; ++k) {
-      const double ljk = A[j][k];
-#pragma GCC unroll 16
-      for (int i = k; i < N; ++i) A[k][i] -= A[j][i] * ljk;
-    }
-  }
-  double y[N];
-#pragma GCC unroll 16
-  for (int i = 0; i < N; ++i) y[i] = r[base + i];
-#pragma GCC unroll 16
-  for (int j = 0; j < N; ++j) {   // L y = r
-    y[j] *= inv_diag[j];
-#pragma GCC unroll 16
-    for (int i = j + 1; i < N; ++i) y[i] -= A[j][i] * y[j];
-  }
-#pragma GCC unroll 16
-  for (int j = N - 1; j >= 0; --j) {   // L^T x = y
-    y[j] *= inv_diag[j];
-#pragma GCC unroll 16
-    for (int i = 0; i < j; ++i) y[i] -= A[i][j] * y[j];
-  }
-#pragma GCC unroll 16
-  for (int i = 0; i < N; ++i) x[base + i] = y[i];
-  return true;
-}
 
 }  // namespace
 
@@ -323,10 +258,24 @@ void CompiledModel::build(const VehicleParameters& v, const Scenario& scenario, 
   const Vec zero = Vec::Zero();
   poses(zero, zero, P);
   for (Deflection& d : rows_)
-    if (!d.angular) d.pair.g_free = pairKinematics(d.pair, P).g;
+    if (!d.angular) {
+      d.pair.g_free = pairKinematics(d.pair, P).g;
+      d.point_a = pointIndex(d.pair.a, d.pair.pa);
+      d.point_b = pointIndex(d.pair.b, d.pair.pb);
+      if (d.pair.d != kGround) {
+        auto same = [&d](const BodyPoint& e) { return e.body == d.pair.d && e.p == d.pair.dir; };
+        auto it = std::find_if(directions_.begin(), directions_.end(), same);
+        d.direction = static_cast<int>(it - directions_.begin());
+        if (it == directions_.end()) directions_.push_back({d.pair.d, d.pair.dir});
+      }
+    }
 
   for (int r = 0; r < static_cast<int>(rows_.size()); ++r)
-    if (switchesAtZeroDeflection(rows_[r].name, v)) witness_rows_.push_back(r);
+    if (switchesAtZeroDeflection(rows_[r].name, v)) {
+      // witnesses() measures point pairs with vertical inputs only
+      RAILCAR_CHECK(!rows_[r].angular && rows_[r].input < 8, "compiled", "a switching deflection is angular or lateral");
+      witness_rows_.push_back(r);
+    }
   for (int c = 0; c < channels::kChannelElements; ++c) {
     const std::string name = channels::channelElementNames()[c];
     ChannelSource& src = channel_rows_[c];
@@ -341,6 +290,14 @@ void CompiledModel::build(const VehicleParameters& v, const Scenario& scenario, 
   }
 }
 
+int CompiledModel::pointIndex(int body, const Eigen::Vector3d& p) {
+  for (int i = 0; i < static_cast<int>(points_.size()); ++i)
+    if (points_[i].body == body && points_[i].p == p) return i;
+  RAILCAR_CHECK(static_cast<int>(points_.size()) < kMaxPoints, "compiled", "too many element points");
+  points_.push_back({body, p});
+  return static_cast<int>(points_.size()) - 1;
+}
+
 int CompiledModel::deflectionIndex(const std::string& name) const {
   for (int r = 0; r < static_cast<int>(rows_.size()); ++r)
     if (rows_[r].name == name) return r;
@@ -349,24 +306,31 @@ int CompiledModel::deflectionIndex(const std::string& name) const {
 
 // ------------------------------------------------------------------ kinematics
 
+namespace {
+/// Body B's CG velocity and angular velocity, v = Jv qd, w = Jw qd.
+template <int B>
+void bodyVelocity(const generated::BodyKinematics& k, const double* qd, Vector3d& v, Vector3d& w) {
+  double vv[3] = {0.0, 0.0, 0.0}, ww[3] = {0.0, 0.0, 0.0};
+  blocks::jacobianTimes<B, false>(k.Jv, qd, vv);
+  blocks::jacobianTimes<B, true>(k.Jw, qd, ww);
+  v = Vector3d(vv[0], vv[1], vv[2]);
+  w = Vector3d(ww[0], ww[1], ww[2]);
+}
+template <std::size_t... B>
+void bodyVelocities(const generated::BodyKinematics* k, const double* qd, Vector3d* v, Vector3d* w,
+                    std::index_sequence<B...>) {
+  (bodyVelocity<static_cast<int>(B)>(k[B], qd, v[B], w[B]), ...);
+}
+}  // namespace
+
 void CompiledModel::poses(const Vec& q, const Vec& qd, Poses& P) const {
-  for (auto& k : P.kin) k = generated::BodyKinematics{};
   generated::bodyKinematics(q.data(), qd.data(), geometry_, P.kin);
   for (int b = 0; b < kNB; ++b) {
     const generated::BodyKinematics& k = P.kin[b];
     P.p[b] = Vector3d(k.p[0], k.p[1], k.p[2]);
     P.R[b] = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(k.R);
-    Vector3d v = Vector3d::Zero(), w = Vector3d::Zero();
-    for (int j = 0; j < generated::kBodyNumCoordinates[b]; ++j) {
-      const double u = qd[generated::kBodyCoordinates[b][j]];
-      for (int r = 0; r < 3; ++r) {
-        v[r] += k.Jv[generated::kMaxBodyCoordinates * r + j] * u;
-        w[r] += k.Jw[generated::kMaxBodyCoordinates * r + j] * u;
-      }
-    }
-    P.v[b] = v;
-    P.w[b] = w;
   }
+  bodyVelocities(P.kin, qd.data(), P.v, P.w, std::make_index_sequence<kNB>{});
 }
 
 CompiledModel::PairKinematics CompiledModel::pairKinematics(const PointPair& pp, const Poses& P) const {
@@ -393,6 +357,34 @@ CompiledModel::PairKinematics CompiledModel::pairKinematics(const PointPair& pp,
   return k;
 }
 
+void CompiledModel::pointKinematics(const Poses& P, bool velocities, PointKinematics& K) const {
+  // as pairKinematics: x = p_B + R_B p, v = v_B + w_B x (R_B p); ground points stand still
+  for (int i = 0; i < static_cast<int>(points_.size()); ++i) {
+    const BodyPoint& bp = points_[i];
+    if (bp.body == kGround) {
+      K.x[i] = bp.p;
+      K.v[i].setZero();
+      K.arm[i].setZero();
+      continue;
+    }
+    K.arm[i] = P.R[bp.body] * bp.p;
+    K.x[i] = P.p[bp.body] + K.arm[i];
+    if (velocities) K.v[i] = P.v[bp.body] + P.w[bp.body].cross(K.arm[i]);
+  }
+  for (int i = 0; i < static_cast<int>(directions_.size()); ++i) {
+    const BodyPoint& e = directions_[i];
+    K.dir[i] = P.R[e.body] * e.p;
+    if (velocities) K.w_x_dir[i] = P.w[e.body].cross(K.dir[i]);
+  }
+}
+
+inline double CompiledModel::pointPairDeflection(const Deflection& d, const PointKinematics& K,
+                                                 Vector3d& dir, Vector3d& r) const {
+  dir = d.direction < 0 ? d.pair.dir : K.dir[d.direction];
+  r = K.x[d.point_b] - K.x[d.point_a];
+  return d.offset + (dir.dot(r) - d.pair.g_free);
+}
+
 // ------------------------------------------------------------------ dynamics
 
 void CompiledModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
@@ -407,6 +399,8 @@ void CompiledModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& 
 
   // spatial forces on the bodies (ground frame; torques about the CGs, which are the body origins)
   Vector3d f[kNB], tau[kNB];
+  PointKinematics K;
+  pointKinematics(P, true, K);
   double V = 0.0, P_diss = 0.0, P_in = 0.0;
   for (int b = 0; b < kNB; ++b) {
     f[b] = gravity_on_ ? Vector3d(0, 0, -bodies_[b].mass * gravity_in_per_s2_) : Vector3d::Zero();
@@ -415,10 +409,9 @@ void CompiledModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& 
   }
   for (int r = 0; r < static_cast<int>(rows_.size()); ++r) {
     const Deflection& d = rows_[r];
-    const bool spring_on = element_on_[d.element] != 0;
-    const bool damper_on = element_on_[d.damper_element >= 0 ? d.damper_element : d.element] != 0;
+    const bool spring_on = d.spring_on, damper_on = d.damper_on;
     double g = 0.0, gdot = 0.0;
-    PairKinematics k;
+    Vector3d dir = Vector3d::Zero(), r_ab = Vector3d::Zero();   // point pairs: direction d, separation pB - pA
     Vector3d n_T = Vector3d::Zero();   // angular springs: dg/dw_rel in the truck frame
     if (d.angular) {
       // theta = body-fixed X-Y-Z angles of R_TB (Simbody's convertRotationToBodyFixedXYZ); the
@@ -436,10 +429,10 @@ void CompiledModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& 
         n_T = -Vector3d(0.0, -s0 / c1, c0 / c1);
       }
       gdot = n_T.dot(R_GT.transpose() * (P.w[d.pair.b] - P.w[d.pair.a]));
-    } else {
-      k = pairKinematics(d.pair, P);
-      g = d.offset + k.g;
-      gdot = k.gdot;
+    } else {   // pairKinematics on the shared points: gdot = d . (vB - vA) + (w_D x d) . r
+      g = pointPairDeflection(d, K, dir, r_ab);
+      gdot = dir.dot(K.v[d.point_b] - K.v[d.point_a]);
+      if (d.direction >= 0) gdot += K.w_x_dir[d.direction].dot(r_ab);
     }
     double w = 0.0, wdot = 0.0;   // the input's displacement along d and its rate
     if (d.input >= 0) {
@@ -477,23 +470,25 @@ void CompiledModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& 
       continue;
     }
     // PointPair::apply: -F d at pB, +F d at pA, the couple -F d x r on D when d turns with D
-    const Vector3d fB = -F * k.d;
+    const Vector3d fB = -F * dir;
     if (d.pair.b != kGround) {
       f[d.pair.b] += fB;
-      tau[d.pair.b] += k.armB.cross(fB);
+      tau[d.pair.b] += K.arm[d.point_b].cross(fB);
     }
     if (d.pair.a != kGround) {
       f[d.pair.a] -= fB;
-      tau[d.pair.a] -= k.armA.cross(fB);
+      tau[d.pair.a] -= K.arm[d.point_a].cross(fB);
     }
-    if (d.pair.d != kGround) tau[d.pair.d] += -F * k.d.cross(k.r);
+    if (d.pair.d != kGround) tau[d.pair.d] += -F * dir.cross(r_ab);
   }
 
-  // Newton-Euler projected on the coordinates: M qdd = sum Jv^T (f - m av0) + Jw^T (tau - I aw0 - w x I w)
-  Eigen::Matrix<double, kN, kN> M = Eigen::Matrix<double, kN, kN>::Zero();
-  Vec Q = Vec::Zero();
+  // Newton-Euler projected on the coordinates: M qdd = sum Jv^T (f - m av0) + Jw^T (tau - I aw0 - w x I w),
+  // by blocks over the Jacobians' structural non-zeros (compiled/BlockProjection.h)
+  blocks::MassBlocks M;
+  M.clear();
   double T = 0.0;
-  for (int b = 0; b < kNB; ++b) {
+  auto project = [&](auto body_index) {
+    constexpr int b = decltype(body_index)::value;
     const generated::BodyKinematics& kin = P.kin[b];
     const Body& body = bodies_[b];
     const Matrix3d I = P.R[b] * body.inertia.asDiagonal() * P.R[b].transpose();
@@ -501,34 +496,30 @@ void CompiledModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& 
     const Vector3d fv = f[b] - body.mass * Vector3d(kin.av0[0], kin.av0[1], kin.av0[2]);
     const Vector3d fw = tau[b] - I * Vector3d(kin.aw0[0], kin.aw0[1], kin.aw0[2]) - P.w[b].cross(Iw);
     T += 0.5 * (body.mass * P.v[b].squaredNorm() + P.w[b].dot(Iw));
-    switch (generated::kBodyNumCoordinates[b]) {   // fixed-size products per body
-      case 6: projectBody<6>(kin, body.mass, I, fv, fw, generated::kBodyCoordinates[b], M, Q); break;
-      case 9: projectBody<9>(kin, body.mass, I, fv, fw, generated::kBodyCoordinates[b], M, Q); break;
-      case 5: projectBody<5>(kin, body.mass, I, fv, fw, generated::kBodyCoordinates[b], M, Q); break;
-      case 3: projectBody<3>(kin, body.mass, I, fv, fw, generated::kBodyCoordinates[b], M, Q); break;
-      default: throw Error("compiled: a body with " + std::to_string(generated::kBodyNumCoordinates[b]) + " coordinates");
-    }
-  }
-  // blocks: car body and bolsters (q1..q14), each truck's angles, the rest single masses
-  if (!choleskySolve<kCoupled>(M, 0, Q, ev.qdd) || !choleskySolve<3>(M, PSI4, Q, ev.qdd) ||
-      !choleskySolve<3>(M, PSI5, Q, ev.qdd))
+    blocks::BodyProjection<b> p{kin.Jv, kin.Jw, body.mass, {}, {fv[0], fv[1], fv[2]}, {fw[0], fw[1], fw[2]}, {}};
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) p.I[r][c] = I(r, c);
+    p.addTo(M);
+  };
+  project(std::integral_constant<int, Car>{});
+  project(std::integral_constant<int, BolsterFront>{});
+  project(std::integral_constant<int, BolsterRear>{});
+  project(std::integral_constant<int, TruckFront>{});
+  project(std::integral_constant<int, TruckRear>{});
+  project(std::integral_constant<int, Freight>{});
+  static_assert(kNB == 6, "one projection per body");
+  if (!blocks::solve(M, ev.qdd.data()))
     throw Error("compiled: the mass matrix is not positive definite at t = " + std::to_string(t) +
                 " s (check the vehicle's masses and inertias)");
-  for (int i : {X4, Z4, X5, Z5, X6, Y6, Z6}) ev.qdd[i] = Q[i] / M(i, i);
 
   // the car body's accelerations (channels): a = Jv qdd + Jv' qd, alpha = Jw qdd + Jw' qd
   {
     const generated::BodyKinematics& kin = P.kin[Car];
-    Vector3d a(kin.av0[0], kin.av0[1], kin.av0[2]), al(kin.aw0[0], kin.aw0[1], kin.aw0[2]);
-    for (int j = 0; j < generated::kBodyNumCoordinates[Car]; ++j) {
-      const double u = ev.qdd[generated::kBodyCoordinates[Car][j]];
-      for (int r = 0; r < 3; ++r) {
-        a[r] += kin.Jv[generated::kMaxBodyCoordinates * r + j] * u;
-        al[r] += kin.Jw[generated::kMaxBodyCoordinates * r + j] * u;
-      }
-    }
-    ev.car_a = a;
-    ev.car_alpha = al;
+    double a[3] = {kin.av0[0], kin.av0[1], kin.av0[2]}, al[3] = {kin.aw0[0], kin.aw0[1], kin.aw0[2]};
+    blocks::jacobianTimes<Car, false>(kin.Jv, ev.qdd.data(), a);
+    blocks::jacobianTimes<Car, true>(kin.Jw, ev.qdd.data(), al);
+    ev.car_a = Vector3d(a[0], a[1], a[2]);
+    ev.car_alpha = Vector3d(al[0], al[1], al[2]);
     ev.car_w = P.w[Car];
     ev.car_R = P.R[Car];
   }
@@ -539,8 +530,10 @@ void CompiledModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& 
 }
 
 Eigen::Matrix<double, kN, kN> CompiledModel::massMatrix(const Eigen::Ref<const Eigen::VectorXd>& q) const {
-  // M = sum Jv^T m Jv + Jw^T I Jw (as evaluate())
+  // M = sum Jv^T m Jv + Jw^T I Jw, dense over all Jacobian entries (evaluate() takes the blocks and
+  // the structural non-zeros; this is the plain reference, e.g. for the tests against Simbody)
   Poses P;
+  for (auto& k : P.kin) k = generated::BodyKinematics{};   // the entries bodyKinematics leaves unwritten are 0
   const Vec qv = q.head<kN>(), zero = Vec::Zero();
   poses(qv, zero, P);
   Eigen::Matrix<double, kN, kN> M = Eigen::Matrix<double, kN, kN>::Zero();
@@ -609,10 +602,19 @@ Eigen::VectorXd CompiledModel::staticEquilibrium(const RailInputs& inputs) {
 }
 
 void CompiledModel::witnesses(double t, const Eigen::VectorXd& y, Eigen::VectorXd& w) {
-  Evaluation ev;
-  evaluate(t, y.head(kN), y.segment(kN, kN), ev);
+  // the switching deflections alone (no velocities, forces or solve), as evaluate() measures them
+  Poses P;
+  const Vec q = y.head<kN>(), zero = Vec::Zero();
+  poses(q, zero, P);
+  PointKinematics K;
+  pointKinematics(P, false, K);
+  const RailInputs in = track_.at(t);
   w.resize(numWitnesses());
-  for (int i = 0; i < numWitnesses(); ++i) w[i] = ev.g[witness_rows_[i]];
+  for (int i = 0; i < numWitnesses(); ++i) {
+    const Deflection& d = rows_[witness_rows_[i]];
+    Vector3d dir, r;
+    w[i] = pointPairDeflection(d, K, dir, r) - (d.input >= 0 ? in.v[d.input] : 0.0);
+  }
 }
 
 void CompiledModel::setForceGroupEnabled(const std::string& name, bool enabled) {
@@ -632,13 +634,16 @@ void CompiledModel::setForceGroupEnabled(const std::string& name, bool enabled) 
       }
   if (matched == 0)
     throw Error(std::string("compiled: force group '") + forceGroupName(group) + "' matches no element");
+  for (Deflection& d : rows_) {
+    d.spring_on = element_on_[d.element] != 0;
+    d.damper_on = element_on_[d.damper_element >= 0 ? d.damper_element : d.element] != 0;
+  }
 }
 
 void CompiledModel::channels(double t, const Eigen::VectorXd& y, std::vector<double>& out) {
-  Evaluation fresh;
   const bool reuse = isLastDerivativePoint(t, y);   // a step's end: its last stage's evaluation
-  if (!reuse) evaluate(t, y.head(kN), y.segment(kN, kN), fresh);
-  const Evaluation& ev = reuse ? last_ : fresh;
+  if (!reuse) evaluate(t, y.head(kN), y.segment(kN, kN), sample_);
+  const Evaluation& ev = reuse ? last_ : sample_;
   channels::ChannelInputs in;
   for (int i = 0; i < kN; ++i) in.q[i] = ev.q[i];
   for (int c = 0; c < channels::kChannelElements; ++c) {
