@@ -16,6 +16,8 @@ inline const NumberRange kRtol{1e-12, 1e-2, "", "relative tolerance"};
 inline const NumberRange kRepeat{1, 100, "", "runs", true};
 inline const NumberRange kJobs{1, 256, "", "parallel runs", true};
 inline const NumberRange kTop{1, 10000, "", "rows", true};
+/// --verify-cases / verify_cases: the cases a study reruns on a reference engine (a sweep has at most 1000 runs)
+inline const NumberRange kVerifyCases{1, 1000, "", "rerun cases", true};
 /// audit: each state costs ~2 x (1 + groups) evaluations of each engine
 inline const NumberRange kAuditStates{1, 100000, "", "random states", true};
 /// audit: a perturbation of every q (in, rad) and qdot; 1 rad of roll is already no small motion

@@ -41,6 +41,17 @@ studies::CaseOutcome runRegimeCase(const studies::StudyPlan& plan, std::size_t i
 studies::StudyResult assembleRegimes(studies::StudyPlan plan, std::vector<studies::CaseOutcome> outcomes, int jobs,
                                      double wall_time_s);
 
+/// The `cases` governing cases of `study` (the judged cases of smallest normalized margin over the
+/// whole suite) rerun on `reference.engine` with `settings` and the integrator of `reference` (its
+/// default tolerance unless `reference.relative_tolerance`), over `jobs` threads, judged by the same
+/// criteria: per case the governing criterion's value on both engines, their relative difference
+/// and both verdicts (studies/RegimeVerification.h). Store it in study.verification to write it
+/// into results.json ("verification") and report.md. Throws railcar::ArgumentError (argument
+/// "verify_cases") for cases < 1, railcar::Error as runRegimes.
+studies::RegimeVerification verifyRegimes(const studies::Suite& suite, const VehicleParameters& vehicle,
+                                          const studies::StudyResult& study, const RunOptions& reference,
+                                          const EngineSettings& settings = {}, int cases = 3, int jobs = 0);
+
 /// The criterion channels (studies::criterionChannels) of a worst case's history, on its output
 /// grid: worst_cases/REGIME.csv of `railcar regimes --out`.
 TimeSeries worstCaseHistory(const TimeSeries& history);

@@ -392,13 +392,17 @@ def sweep(vehicle, scenario=None, speeds=(), engine="simbody", *, jobs=0, direct
 
 
 def regimes(suite, vehicle=None, engine="simbody", *, jobs=0, closedform_variant=None, rtol=None, client=None,
-            out=None):
+            out=None, verify_with=None, verify_cases=3):
     """Every regime x speed case of a suite (a suite file or a name in models/suites, e.g.
     "tangent_track") on the vehicle, judged against its criteria, as `railcar regimes`: the
     content of results.json (a dict; docs/regimes.md), the cases spread over `jobs` threads
     (0: every core; the result does not depend on it), or over a dask.distributed.Client's
     workers: study(regime_cases(...), client, out=out). out: also write the folder of
-    `railcar regimes --out` (without figures)."""
+    `railcar regimes --out` (without figures). verify_with: an engine name (e.g. "simbody"): the
+    verify_cases governing cases (smallest normalized margin) rerun on it, as `railcar regimes
+    --verify-with`: the document's "verification" (local threads only, not with client or out)."""
+    if verify_with is not None and (client is not None or out is not None):
+        raise Error("verify_with: runs on local threads only (not with client= or out=)")
     if client is not None or out is not None:
         return study(regime_cases(suite, vehicle, engine, closedform_variant=closedform_variant, rtol=rtol), client,
                      jobs=jobs or None, out=out)
@@ -407,7 +411,9 @@ def regimes(suite, vehicle=None, engine="simbody", *, jobs=0, closedform_variant
     if not isinstance(vehicle, Vehicle):
         raise ArgumentError(f"vehicle: expected a railcar.Vehicle, got {vehicle!r}")
     o = _run_options(engine, {"closedform_variant": closedform_variant, "rtol": rtol})
-    return json.loads(_railcar.regimes(_text("suite", suite), vehicle._h, o, _number("jobs", jobs, whole=True)))
+    return json.loads(_railcar.regimes(_text("suite", suite), vehicle._h, o, _number("jobs", jobs, whole=True),
+                                       "" if verify_with is None else _text("verify_with", verify_with),
+                                       _number("verify_cases", verify_cases, whole=True)))
 
 
 def damping(vehicle=None, *, frequency_hz=None, speed_mph=None, amplitude_in=None):

@@ -309,13 +309,24 @@ std::string damping(const Vehicle& v, std::optional<double> frequency_hz, std::o
 }
 
 /// `railcar regimes`: results.json's document of the suite on the vehicle (local threads).
-std::string regimes(const std::string& suite_name_or_path, const Vehicle& v, const RunOptions& o, int jobs) {
+/// With `verify_with` (an engine name; "" for none), the `verify_cases` governing cases rerun on it
+/// (results.json "verification", railcar::verifyRegimes).
+std::string regimes(const std::string& suite_name_or_path, const Vehicle& v, const RunOptions& o, int jobs,
+                    const std::string& verify_with, int verify_cases) {
   const railcar::RunOptions ro = libraryOptions(o);
   checkRange("jobs", jobs > 0 ? std::optional<double>(jobs) : std::nullopt, option_bounds::kJobs);
+  railcar::RunOptions reference = ro;
+  if (!verify_with.empty()) {
+    checkEngine(verify_with, "verify_with");
+    checkRange("verify_cases", verify_cases, option_bounds::kVerifyCases);
+    reference.engine = verify_with;
+  }
   const studies::Suite suite = studies::loadSuite(resolveSuitePath(suite_name_or_path));
   const EngineSettings settings = engineSettingsFor(o.closedform_variant);
   py::gil_scoped_release release;
-  return studies::studyJson(runRegimes(suite, *v.p, ro, settings, jobs), suite).dump();
+  studies::StudyResult r = runRegimes(suite, *v.p, ro, settings, jobs);
+  if (!verify_with.empty()) r.verification = verifyRegimes(suite, *v.p, r, reference, settings, verify_cases, jobs);
+  return studies::studyJson(r, suite).dump();
 }
 
 /// The suite file and its plan's cases as (regime, speed_mph), in case order (railcar.regime_cases).
@@ -449,7 +460,8 @@ PYBIND11_MODULE(_railcar, m) {
         py::arg("jobs"), py::arg("direction"));
   m.def("damping", &damping, py::arg("vehicle"), py::arg("frequency_hz"), py::arg("speed_mph"),
         py::arg("amplitude_in"));
-  m.def("regimes", &regimes, py::arg("suite"), py::arg("vehicle"), py::arg("options"), py::arg("jobs"));
+  m.def("regimes", &regimes, py::arg("suite"), py::arg("vehicle"), py::arg("options"), py::arg("jobs"),
+        py::arg("verify_with") = "", py::arg("verify_cases") = 3);
   m.def("regime_cases", &regimeCases, py::arg("suite"), py::arg("vehicle"), py::arg("options"));
   m.def("regime_case", &regimeCase, py::arg("suite_file"), py::arg("vehicle"), py::arg("options"), py::arg("index"),
         py::arg("keep_history"));

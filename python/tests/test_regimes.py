@@ -48,3 +48,26 @@ def test_regimes_equal_the_cli(cli, tmp_path):
 def test_a_bad_suite_names_the_keyword(tmp_path):
     with pytest.raises(railcar.Error, match="suite: expected a suite file or a name in"):
         railcar.regimes(str(tmp_path / "none.yaml"), engine="closedform")
+
+
+def test_verify_with_equals_the_cli(cli, tmp_path):
+    suite = write_tiny_suite(tmp_path)
+    cli("regimes", "--engine", "closedform", "--quiet", "--no-plots", "--suite", suite, "--verify-with", "compiled",
+        "--verify-cases", "2", "--out", str(tmp_path / "out"))
+    with open(tmp_path / "out" / "results.json") as f:
+        expected = json.load(f)
+    got = railcar.regimes(suite, engine="closedform", jobs=1, verify_with="compiled", verify_cases=2)
+    assert without_timings(got) == without_timings(expected)
+    v = got["verification"]
+    assert v["engine"] == "compiled" and len(v["cases"]) == 2 and v["verdicts_agree"]
+    assert v["cases"][0]["value"] == got["regimes"][0]["governing"]["value"]
+
+
+def test_verify_with_errors_name_the_keyword(tmp_path):
+    suite = write_tiny_suite(tmp_path)
+    with pytest.raises(railcar.Error, match="verify_cases: expected a whole number from 1 to 1000"):
+        railcar.regimes(suite, engine="closedform", verify_with="compiled", verify_cases=0)
+    with pytest.raises(railcar.Error, match="verify_with: unknown engine 'bogus'"):
+        railcar.regimes(suite, engine="closedform", verify_with="bogus")
+    with pytest.raises(railcar.Error, match="verify_with: runs on local threads only"):
+        railcar.regimes(suite, engine="closedform", verify_with="compiled", out=str(tmp_path / "o"))

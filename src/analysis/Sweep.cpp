@@ -106,6 +106,19 @@ SweepRow sweepRowOf(double speed_mph, const RunResult& r, const nlohmann::json& 
   return row;
 }
 
+SweepRow runSweepCase(const VehicleParameters& vehicle, const Scenario& scenario, double speed_mph,
+                      const SweepOptions& options, const std::optional<Eigen::VectorXd>& start, bool continuing,
+                      Eigen::VectorXd* final_state, const ProgressCallback& progress) {
+  auto engine = makeEngine(options.engine, vehicle, scenario, options.engine_settings);
+  RunControl control = runControlFor(scenario, vehicle);
+  control.steady_state = options.steady_state;
+  control.end_on_whole_cycles = continuing;
+  control.initial_state = start;
+  const RunResult r = simulate(*engine, scenario, options.integrator, progress, control);
+  if (final_state) *final_state = r.final_state;
+  return sweepRowOf(speed_mph, r);
+}
+
 SweepResult runSweep(const VehicleParameters& vehicle, const Scenario& scenario, const std::vector<double>& speeds,
                      const SweepOptions& options, const SweepProgress& progress) {
   if (speeds.empty()) throw Error("sweep: no speeds");
@@ -145,7 +158,6 @@ SweepResult runSweep(const VehicleParameters& vehicle, const Scenario& scenario,
   // One run: its row, and its final state for the next speed of a branch.
   auto runOne = [&](std::size_t i, const std::optional<Eigen::VectorXd>& start, bool continuing,
                     Eigen::VectorXd* final_state) {
-    auto engine = makeEngine(options.engine, vehicle, scenarios[i], options.engine_settings);
     auto last = std::chrono::steady_clock::now();
     ProgressCallback cb;
     if (progress)
@@ -157,14 +169,7 @@ SweepResult runSweep(const VehicleParameters& vehicle, const Scenario& scenario,
         fraction[i] = std::max(fraction[i], f);
         report();
       };
-    RunControl control = runControlFor(scenarios[i], vehicle);
-    control.steady_state = options.steady_state;
-    control.end_on_whole_cycles = continuing;
-    control.initial_state = start;
-    const RunResult r = simulate(*engine, scenarios[i], options.integrator, cb, control);
-    SweepRow row = sweepRowOf(speeds[i], r);
-    if (final_state) *final_state = r.final_state;
-    return row;
+    return runSweepCase(vehicle, scenarios[i], speeds[i], options, start, continuing, final_state, cb);
   };
 
   auto worker = [&]() {
@@ -187,13 +192,15 @@ SweepResult runSweep(const VehicleParameters& vehicle, const Scenario& scenario,
   };
   // A branch: the speeds one after the other, each from the previous one's final state.
   std::vector<SweepRow> up(n), down(n);
-  auto branch = [&](bool rising, std::vector<SweepRow>& out) {
+  std::vector<Eigen::VectorXd> up_start(n), down_start(n);
+  auto branch = [&](bool rising, std::vector<SweepRow>& out, std::vector<Eigen::VectorXd>& starts) {
     std::optional<Eigen::VectorXd> state;
     for (std::size_t k = 0; k < n; ++k) {
       const std::size_t i = rising ? k : n - 1 - k;
       if (failed.load()) return;
       try {
         Eigen::VectorXd final_state;
+        if (state) starts[i] = *state;
         out[i] = runOne(i, state, true, &final_state);
         state = final_state;
         std::lock_guard<std::mutex> lock(mutex);
@@ -212,8 +219,8 @@ SweepResult runSweep(const VehicleParameters& vehicle, const Scenario& scenario,
     for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
   } else {
     fraction.assign(n, 0.0);
-    if (dir == SweepDirection::Up || dir == SweepDirection::Both) threads.emplace_back(branch, true, std::ref(up));
-    if (dir == SweepDirection::Down || dir == SweepDirection::Both) threads.emplace_back(branch, false, std::ref(down));
+    if (dir == SweepDirection::Up || dir == SweepDirection::Both) threads.emplace_back(branch, true, std::ref(up), std::ref(up_start));
+    if (dir == SweepDirection::Down || dir == SweepDirection::Both) threads.emplace_back(branch, false, std::ref(down), std::ref(down_start));
     jobs = static_cast<int>(threads.size());
   }
   for (auto& t : threads) t.join();
@@ -228,8 +235,14 @@ SweepResult runSweep(const VehicleParameters& vehicle, const Scenario& scenario,
   res.direction = dir;
   res.steady_state = options.steady_state.enabled;
   res.settle_channel = options.steady_state.channel;
-  if (dir == SweepDirection::Up || dir == SweepDirection::Both) res.up = up;
-  if (dir == SweepDirection::Down || dir == SweepDirection::Both) res.down = down;
+  if (dir == SweepDirection::Up || dir == SweepDirection::Both) {
+    res.up = up;
+    res.up_start = std::move(up_start);
+  }
+  if (dir == SweepDirection::Down || dir == SweepDirection::Both) {
+    res.down = down;
+    res.down_start = std::move(down_start);
+  }
   res.rows = dir == SweepDirection::Independent ? std::move(rows) : (res.up.empty() ? res.down : res.up);
   // the critical speed: of the largest roll (rocking, half-staggered joints), or, when the
   // joints are in phase or the vertical input is otherwise the same on both rails and the car does not

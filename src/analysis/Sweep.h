@@ -77,6 +77,9 @@ struct SweepResult {
   std::vector<SweepRow> rows;               // in the order of the speeds (up branch for --direction both)
   SweepDirection direction = SweepDirection::Independent;
   std::vector<SweepRow> up, down;           // the branches (ascending speed order), when run
+  /// The state each branch run started from (the previous speed's final state; empty for the
+  /// branch's first run, from the static equilibrium), by speed index like `up` and `down`.
+  std::vector<Eigen::VectorXd> up_start, down_start;
   double critical_speed_up_mph = 0.0, critical_speed_down_mph = 0.0;
   bool steady_state = false;
   std::string settle_channel;
@@ -93,6 +96,14 @@ using SweepProgress = std::function<void(double fraction, std::size_t runs_done,
 /// fails (the first failure in speed order).
 SweepResult runSweep(const VehicleParameters& vehicle, const Scenario& scenario, const std::vector<double>& speeds_mph,
                      const SweepOptions& options, const SweepProgress& progress = {});
+
+/// One run of a sweep: `scenario` (already at its speed, as runSweep sets it) at `speed_mph` on a
+/// new engine `options.engine`, from `start` (a branch's previous final state; empty: the static
+/// equilibrium), ending on whole excitation cycles when `continuing`; its row, and its final state
+/// in `final_state` if given. Throws railcar::Error as simulate().
+SweepRow runSweepCase(const VehicleParameters& vehicle, const Scenario& scenario, double speed_mph,
+                      const SweepOptions& options, const std::optional<Eigen::VectorXd>& start, bool continuing,
+                      Eigen::VectorXd* final_state = nullptr, const ProgressCallback& progress = {});
 
 /// The metrics of one run: its summary (computeSummary's keys) and, for the minimum
 /// of wheels_front_left_lb, its time series.

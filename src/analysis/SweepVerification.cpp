@@ -1,13 +1,14 @@
 #include "analysis/SweepVerification.h"
 
-#include "core/InputSpelling.h"
-
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
+#include <optional>
 #include <utility>
 
 #include "core/Error.h"
+#include "engines/EngineRegistry.h"
+#include "scenario/ScenarioLoader.h"
+#include "validation/Parallel.h"
 
 namespace railcar::analysis {
 
@@ -27,8 +28,35 @@ const std::vector<std::pair<const char*, double SweepRow::*>>& headlineMetrics()
   return m;
 }
 
+/// The value of the sweep's critical metric (SweepResult::critical_metric) in a row.
 double criticalValue(const SweepResult& r, const SweepRow& row) {
+  if (r.critical_metric == "steady_amplitude") return row.steady_amplitude;
   return r.critical_metric == "max_centerplate_lb" ? row.max_centerplate_lb : row.max_roll_pp_deg;
+}
+
+/// A run of the sweep that may be rerun: its row, its branch and the state it started from.
+struct Candidate {
+  const SweepRow* row = nullptr;
+  std::string branch;
+  std::optional<Eigen::VectorXd> start;
+};
+
+std::vector<Candidate> candidates(const SweepResult& sweep) {
+  std::vector<Candidate> out;
+  if (sweep.direction == SweepDirection::Independent) {
+    for (const SweepRow& r : sweep.rows) out.push_back({&r, "", std::nullopt});
+    return out;
+  }
+  auto add = [&](const std::vector<SweepRow>& rows, const std::vector<Eigen::VectorXd>& starts, const char* name) {
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      std::optional<Eigen::VectorXd> start;
+      if (i < starts.size() && starts[i].size() > 0) start = starts[i];
+      out.push_back({&rows[i], name, start});
+    }
+  };
+  add(sweep.up, sweep.up_start, "up");
+  add(sweep.down, sweep.down_start, "down");
+  return out;
 }
 
 }  // namespace
@@ -36,28 +64,27 @@ double criticalValue(const SweepResult& r, const SweepRow& row) {
 SweepVerification verifySweep(const VehicleParameters& vehicle, const Scenario& scenario, const SweepResult& sweep,
                               const SweepOptions& options, int cases) {
   if (cases < 1) throw ArgumentError("verify_cases", "must be >= 1, got " + std::to_string(cases));
-  if (sweep.direction != SweepDirection::Independent)
-    throw ArgumentError("verify_with", "verifies independent sweeps only (without " + spellInput("direction") + ")");
-  std::vector<const SweepRow*> rows;
-  for (const SweepRow& r : sweep.rows) rows.push_back(&r);
-  std::stable_sort(rows.begin(), rows.end(),
-                   [&](const SweepRow* a, const SweepRow* b) { return criticalValue(sweep, *a) > criticalValue(sweep, *b); });
-  rows.resize(std::min<std::size_t>(rows.size(), static_cast<std::size_t>(cases)));
-  std::vector<double> speeds;
-  for (const SweepRow* r : rows) speeds.push_back(r->speed_mph);
-  const SweepResult ref = runSweep(vehicle, scenario, speeds, options);
+  std::vector<Candidate> picks = candidates(sweep);
+  std::stable_sort(picks.begin(), picks.end(), [&](const Candidate& a, const Candidate& b) {
+    return criticalValue(sweep, *a.row) > criticalValue(sweep, *b.row);
+  });
+  picks.resize(std::min<std::size_t>(picks.size(), static_cast<std::size_t>(cases)));
+  const bool continuing = sweep.direction != SweepDirection::Independent;
+  SweepVerification v;   // the engine's own name labels it; an unknown name fails before the runs
+  v.engine = makeEngine(options.engine, vehicle, scenario, options.engine_settings)->name();
+  std::vector<SweepRow> ref(picks.size());
+  validation::parallelFor(picks.size(), options.jobs, [&](std::size_t k) {
+    Scenario sc = scenario;
+    applyScenarioOverrides(sc, picks[k].row->speed_mph, options.duration_s, "", vehicle);
+    ref[k] = runSweepCase(vehicle, sc, picks[k].row->speed_mph, options, picks[k].start, continuing);
+  });
 
-  SweepVerification v;
-  v.engine = ref.engine;
-  for (std::size_t k = 0; k < rows.size(); ++k) {
+  for (std::size_t k = 0; k < picks.size(); ++k) {
     VerifiedCase c;
-    c.speed_mph = rows[k]->speed_mph;
+    c.speed_mph = picks[k].row->speed_mph;
+    c.branch = picks[k].branch;
     for (const auto& [key, member] : headlineMetrics()) {
-      VerifiedMetric m;
-      m.key = key;
-      m.value = rows[k]->*member;
-      m.reference = ref.rows[k].*member;
-      m.rel_diff = std::fabs(m.value - m.reference) / std::max(std::fabs(m.reference), 1e-12);
+      const VerifiedMetric m = verifiedMetric(key, picks[k].row->*member, ref[k].*member);
       if (v.worst_metric.empty() || m.rel_diff > v.max_rel_diff) {
         v.max_rel_diff = m.rel_diff;
         v.worst_speed_mph = c.speed_mph;
@@ -71,32 +98,36 @@ SweepVerification verifySweep(const VehicleParameters& vehicle, const Scenario& 
 }
 
 nlohmann::json verificationJson(const SweepVerification& v) {
+  using K = VerificationKey;
+  auto key = verificationKeyName;
   nlohmann::json cases = nlohmann::json::array();
   for (const VerifiedCase& c : v.cases) {
     nlohmann::json metrics = nlohmann::json::object();
-    for (const VerifiedMetric& m : c.metrics)
-      metrics[m.key] = {{"value", m.value}, {"reference", m.reference}, {"rel_diff", m.rel_diff}};
-    cases.push_back({{"speed_mph", c.speed_mph}, {"metrics", metrics}});
+    for (const VerifiedMetric& m : c.metrics) metrics[m.key] = verifiedMetricJson(m);
+    nlohmann::json jc = {{key(K::SpeedMph), c.speed_mph}, {key(K::Metrics), metrics}};
+    if (!c.branch.empty()) jc[key(K::Branch)] = c.branch;
+    cases.push_back(jc);
   }
-  return {{"engine", v.engine},
-          {"max_rel_diff", v.max_rel_diff},
-          {"worst_speed_mph", v.worst_speed_mph},
-          {"worst_metric", v.worst_metric},
-          {"cases", cases}};
+  return {{key(K::Engine), v.engine},
+          {key(K::MaxRelDiff), v.max_rel_diff},
+          {key(K::WorstSpeedMph), v.worst_speed_mph},
+          {key(K::WorstMetric), v.worst_metric},
+          {key(K::Cases), cases}};
 }
 
 std::string formatVerificationTable(const SweepVerification& v, const std::string& sweep_engine) {
   std::string out = "verified with " + v.engine + " (the " + std::to_string(v.cases.size()) +
-                    " speeds of largest critical metric): relative differences of " + sweep_engine + "'s\n";
+                    " runs of largest critical metric): relative differences of " + sweep_engine + "'s\n";
   char line[256];
-  std::snprintf(line, sizeof line, "%-10s %12s %12s %12s %12s %12s\n", "mph", "roll_pp", "centerplate", "wheel_max",
-                "freight_lat", "worst");
+  std::snprintf(line, sizeof line, "%-10s %-6s %12s %12s %12s %12s %12s\n", "mph", "branch", "roll_pp", "centerplate",
+                "wheel_max", "freight_lat", "worst");
   out += line;
   for (const VerifiedCase& c : v.cases) {
     double worst = 0.0;
     for (const VerifiedMetric& m : c.metrics) worst = std::max(worst, m.rel_diff);
-    std::snprintf(line, sizeof line, "%-10.2f %12.2e %12.2e %12.2e %12.2e %12.2e\n", c.speed_mph, c.metrics[0].rel_diff,
-                  c.metrics[1].rel_diff, c.metrics[2].rel_diff, c.metrics[4].rel_diff, worst);
+    std::snprintf(line, sizeof line, "%-10.2f %-6s %12.2e %12.2e %12.2e %12.2e %12.2e\n", c.speed_mph,
+                  c.branch.empty() ? "-" : c.branch.c_str(), c.metrics[0].rel_diff, c.metrics[1].rel_diff,
+                  c.metrics[2].rel_diff, c.metrics[4].rel_diff, worst);
     out += line;
   }
   std::snprintf(line, sizeof line, "largest: %.3g (%s at %.2f mph)\n", v.max_rel_diff, v.worst_metric.c_str(),

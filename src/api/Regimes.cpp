@@ -54,6 +54,12 @@ studies::StudyResult assembleRegimes(studies::StudyPlan plan, std::vector<studie
   return studies::assembleStudy(std::move(plan), std::move(outcomes), jobs, wall_time_s);
 }
 
+studies::RegimeVerification verifyRegimes(const studies::Suite& suite, const VehicleParameters& vehicle,
+                                          const studies::StudyResult& study, const RunOptions& reference,
+                                          const EngineSettings& settings, int cases, int jobs) {
+  return studies::verifyStudy(suite, vehicle, study, studyOptions(reference, settings, jobs), cases);
+}
+
 TimeSeries worstCaseHistory(const TimeSeries& s) {
   const std::vector<std::string>& names = studies::criterionChannels();
   TimeSeries out(names);

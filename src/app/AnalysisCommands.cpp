@@ -93,8 +93,7 @@ struct AnalysisCommands::State {
     std::string direction;             // empty: independent runs
     SteadyStateChoice steady;
     bool quiet = false;
-    std::string verify_with;           // empty: no verification (docs/compiled.md "Studies")
-    int verify_cases = 3;
+    VerifyChoice verify;               // empty engine: no verification (docs/cli.md)
   } sw;
 
   struct {
@@ -152,13 +151,10 @@ AnalysisCommands::AnalysisCommands(CLI::App& app) : s_(std::make_unique<State>()
   addSteadyStateOptions(s.sweep, s.sw.steady);
   s.sweep->add_option("--out", s.sw.out, "output directory (default: out/sweep-SCENARIO)");
   s.sweep->add_flag("--quiet", s.sw.quiet, "no progress bar");
-  s.sweep->add_option("--verify-with", s.sw.verify_with,
-                      "rerun the sweep's worst cases (largest critical metric) on this engine, e.g. simbody, and "
-                      "report the headline metrics' relative differences in sweep.json \"verification\" "
-                      "(docs/compiled.md)")
-      ->check(CLI::IsMember(engineNames()));
-  s.sweep->add_option("--verify-cases", s.sw.verify_cases, "how many worst cases --verify-with reruns (default 3)")
-      ->check(CLI::Range(1, 1000));
+  addVerifyOptions(s.sweep, s.sw.verify,
+                   "the sweep's worst runs (largest critical metric; of both branches with --direction, each from "
+                   "the state its run started from)",
+                   "sweep.json \"verification\" (the headline metrics' relative differences)");
 
   // ------------------------------------------------------------ modes
   s.modes = app.add_subcommand(
@@ -366,13 +362,13 @@ int AnalysisCommands::State::runSweep() {
   const analysis::SweepResult r = analysis::runSweep(vehicle, scenario, speeds, o, progress);
   nlohmann::json j = sweepReport(r, model.vehicle, model.scenario, o.integrator.relative_tolerance);
   std::optional<analysis::SweepVerification> verification;
-  if (!sw.verify_with.empty()) {   // the worst cases again on the reference engine, at its own tolerance
+  if (!sw.verify.engine.empty()) {   // the worst cases again on the reference engine, at its own tolerance
     analysis::SweepOptions ov = o;
-    ov.engine = sw.verify_with;
-    ov.integrator = defaultIntegratorOptions(sw.verify_with);
+    ov.engine = sw.verify.engine;
+    ov.integrator = defaultIntegratorOptions(sw.verify.engine);
     if (sw.rtol) ov.integrator = o.integrator;
     ov.integrator.locate_events = sw.event_location;
-    verification = analysis::verifySweep(vehicle, scenario, r, ov, sw.verify_cases);
+    verification = analysis::verifySweep(vehicle, scenario, r, ov, sw.verify.cases);
     j["verification"] = analysis::verificationJson(*verification);
   }
   writeTextFileAtomically(folder.file("sweep.csv"), analysis::sweepCsv(r));

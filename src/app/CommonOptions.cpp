@@ -134,6 +134,15 @@ void addEventLocationOptions(CLI::App* cmd, bool& locate) {
       ->excludes(on);
 }
 
+void addVerifyOptions(CLI::App* cmd, VerifyChoice& c, const std::string& what, const std::string& where) {
+  cmd->add_option("--verify-with", c.engine,
+                  "rerun " + what + " on this engine, e.g. simbody, at its default tolerance (or --rtol), and report "
+                  "the differences in " + where + " (docs/cli.md \"Verification by a reference engine\")")
+      ->check(CLI::IsMember(engineNames()));
+  cmd->add_option("--verify-cases", c.cases, "how many cases --verify-with reruns (default 3)")
+      ->check(CLI::Range(static_cast<int>(option_bounds::kVerifyCases.min), static_cast<int>(option_bounds::kVerifyCases.max)));
+}
+
 void addIntegratorOptions(CLI::App* cmd, IntegratorChoice& c) {
   cmd->add_option("--integrator", c.method,
                   "rk4 (fixed step, the paper's RUNG) | dopri5 (adaptive Dormand-Prince 5(4))")

@@ -76,6 +76,15 @@ struct IntegratorChoice {
   bool event_location = true;          // --event-location / --no-event-location (docs/numerics.md "Event location")
 };
 
+/// A study's verification by a reference engine (docs/cli.md "Verification by a reference engine"):
+/// --verify-with ENGINE (one of engineNames(); empty: none) and --verify-cases N (1 to 1000).
+struct VerifyChoice {
+  std::string engine;
+  int cases = 3;
+};
+/// `what`: the cases rerun, e.g. "the sweep's worst cases (largest critical metric)".
+void addVerifyOptions(CLI::App* cmd, VerifyChoice& c, const std::string& what, const std::string& where);
+
 void addIntegratorOptions(CLI::App* cmd, IntegratorChoice& c);
 /// --event-location (the default) and --no-event-location, setting `locate`.
 void addEventLocationOptions(CLI::App* cmd, bool& locate);

@@ -26,7 +26,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr int kExitPass = 0, kExitFail = 1, kExitError = 2;
+constexpr int kExitPass = 0, kExitFail = 1, kExitError = 2, kExitVerdictFlips = 3;
 
 std::vector<std::string> regimesCompareEntries() { return {"compare.json", "compare.md", "figures"}; }
 
@@ -75,6 +75,25 @@ int compareCommand(const RegimesOptions& o) {
   return kExitPass;
 }
 
+/// The verification's lines on the terminal: one per rerun case, a flipped verdict named.
+std::string verificationText(const studies::RegimeVerification& v, const std::string& engine) {
+  std::ostringstream out;
+  out << "verified with " << v.engine << " (the " << v.cases.size() << " cases of smallest margin):"
+      << (v.cases.empty() ? " no judged case\n" : "\n");
+  for (const studies::VerifiedRegimeCase& c : v.cases) {
+    char line[320];
+    std::snprintf(line, sizeof line, "  %s at %g mph: %s = %.6g (%s) / %.6g (%s), rel. diff %.2e; %s / %s%s\n",
+                  c.regime.c_str(), c.speed_mph, c.governing.key.c_str(), c.governing.value, engine.c_str(),
+                  c.governing.reference, v.engine.c_str(), c.governing.rel_diff, c.pass ? "pass" : "FAIL",
+                  c.reference_pass ? "pass" : "FAIL", c.agrees() ? "" : "  <- VERDICT FLIPS");
+    out << line;
+  }
+  if (v.verdict_flips > 0)
+    out << v.verdict_flips << " verdict" << (v.verdict_flips == 1 ? "" : "s")
+        << " differ between the engines: the study's verdict depends on the engine (exit status 3)\n";
+  return out.str();
+}
+
 int studyCommand(const RegimesOptions& o) {
   const studies::Suite suite = studies::loadSuite(resolveSuitePath(o.suite));
   const VehicleParameters vehicle = loadVehicleOptions(o.model);
@@ -84,7 +103,7 @@ int studyCommand(const RegimesOptions& o) {
   checkRegimesFolder(o.out);   // before the runs: a folder of other files is refused
   ProgressBar bar(o.quiet || o.json);
   const auto start = std::chrono::steady_clock::now();
-  const studies::StudyResult r = runRegimes(suite, vehicle, ro, engineSettings(o.model), o.jobs, [&](std::size_t done, std::size_t total) {
+  studies::StudyResult r = runRegimes(suite, vehicle, ro, engineSettings(o.model), o.jobs, [&](std::size_t done, std::size_t total) {
     if (!bar.enabled()) return;
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const double left = elapsed / static_cast<double>(done) * static_cast<double>(total - done);
@@ -92,6 +111,13 @@ int studyCommand(const RegimesOptions& o) {
     std::snprintf(suffix, sizeof suffix, "%zu/%zu cases, %.0f s left   ", done, total, left);
     bar.draw(static_cast<double>(done) / static_cast<double>(total), suffix);
   });
+  if (!o.verify.engine.empty()) {   // the governing cases again on the reference engine, at its own tolerance
+    RunOptions rv = ro;
+    rv.engine = o.verify.engine;
+    if (!o.quiet && !o.json)
+      std::cerr << "verifying the " << o.verify.cases << " governing cases on " << o.verify.engine << "\n";
+    r.verification = verifyRegimes(suite, vehicle, r, rv, engineSettings(o.model), o.verify.cases, o.jobs);
+  }
   const nlohmann::json j = studies::studyJson(r, suite);
   const std::string destination =
       writeRegimesFolder(o.out, r, suite, [&](const std::string& dir) { return drawFigures("regimes", dir, o); });
@@ -111,8 +137,10 @@ int studyCommand(const RegimesOptions& o) {
       std::cout << "\n";
     }
     for (const studies::NotModeled& n : r.not_modeled) std::cout << "  " << n.regime << ": not modeled\n";
+    if (r.verification) std::cout << verificationText(*r.verification, r.engine);
     std::cout << "wrote " << destination << "/report.md\n";
   }
+  if (r.verification && r.verification->verdict_flips > 0) return kExitVerdictFlips;
   return r.pass ? kExitPass : kExitFail;
 }
 
@@ -122,7 +150,8 @@ CLI::App* addRegimesCommand(CLI::App& app, RegimesOptions& o) {
   auto* cmd = app.add_subcommand(
       "regimes",
       "service-worthiness study: every regime x speed of a suite judged against its criteria; DIR/results.json, "
-      "DIR/report.md (docs/regimes.md). Exit 0: all pass, 1: a criterion fails, 2: error");
+      "DIR/report.md (docs/regimes.md). Exit 0: all pass, 1: a criterion fails, 2: error, 3: with --verify-with, a "
+      "verified case's verdict differs on the reference engine");
   cmd->add_option("--suite", o.suite, "suite file or a name in models/suites (tangent-track)")->required();
   addModelOptions(cmd, o.model, ModelOptionSet{false, false, true, false});
   cmd->add_option("--rtol", o.rtol, "dopri5 relative tolerance (absolute = rtol/100); default: " + defaultToleranceList() + " (docs/performance.md)")
@@ -132,6 +161,9 @@ CLI::App* addRegimesCommand(CLI::App& app, RegimesOptions& o) {
   cmd->add_option("--out", o.out, "result folder (required for a study; --compare: default out/regimes-compare-SUITE)");
   cmd->add_option("--compare", o.compare, "DIR_A DIR_B: two result folders of this suite side by side")
       ->expected(2);
+  addVerifyOptions(cmd, o.verify, "the study's governing cases (the judged cases of smallest normalized margin)",
+                   "results.json \"verification\" and report.md (each case's governing criterion on both engines and "
+                   "both verdicts; exit status 3 if a verdict differs)");
   cmd->add_flag("--json", o.json, "print results.json (or compare.json) on stdout");
   cmd->add_flag("--quiet", o.quiet, "no progress bar");
   cmd->add_flag("--no-plots", o.no_plots, "do not draw figures (report.md without them)");

@@ -41,6 +41,36 @@ int worstSpeedOf(const json& regime, const std::string& id, bool lower) {
   return best;
 }
 
+/// "## Verification by ENGINE": the governing cases rerun on the reference engine (results.json
+/// "verification"), a flipped verdict in bold.
+void verificationSection(std::ostringstream& o, const json& r) {
+  const json& v = r.at("verification");
+  const std::string eng = r.at("engine").get<std::string>(), ref = v.at("engine").get<std::string>();
+  o << "## Verification by " << ref << "\n\n";
+  const int flips = v.at("verdict_flips").get<int>();
+  o << "The " << v.at("cases").size() << " judged cases of smallest normalized margin were run again on " << ref
+    << " and judged by the same criteria (docs/regimes.md \"Verification by a reference engine\"). ";
+  if (v.at("cases").empty()) o << "The study has no judged case.\n\n";
+  else if (flips == 0)
+    o << "**Every verdict agrees**; the largest relative difference of a governing criterion is "
+      << num(v.at("max_rel_diff"), 3) << " (" << num(v.at("worst_metric")) << ", " << num(v.at("worst_regime")) << " at "
+      << num(v.at("worst_speed_mph")) << " mph).\n\n";
+  else
+    o << "**" << flips << " verdict" << (flips == 1 ? " differs" : "s differ") << " between " << eng << " and " << ref
+      << ": the study's verdict depends on the engine** (exit status 3).\n\n";
+  if (v.at("cases").empty()) return;
+  o << "| regime | speed, mph | governing criterion | " << eng << " | " << ref << " | relative difference | verdict, "
+    << eng << " | verdict, " << ref << " | agrees |\n|---|---|---|---|---|---|---|---|---|\n";
+  auto verdict = [](const json& pass) { return pass.get<bool>() ? std::string("pass") : std::string("**FAIL**"); };
+  for (const json& c : v.at("cases"))
+    o << "| " << c.at("regime").get<std::string>() << " | " << num(c.at("speed_mph")) << " | "
+      << c.at("criterion").get<std::string>() << " | " << num(c.at("value"), 6) << unitSuffix(c.at("unit")) << " | "
+      << num(c.at("reference"), 6) << unitSuffix(c.at("unit")) << " | " << num(c.at("rel_diff"), 3) << " | "
+      << verdict(c.at("pass")) << " | " << verdict(c.at("reference_pass")) << " | "
+      << (c.at("agrees").get<bool>() ? "yes" : "**NO: the verdict flips**") << " |\n";
+  o << "\n";
+}
+
 }  // namespace
 
 std::string criteriaFigureName(const std::string& regime) { return regime + "_criteria.png"; }
@@ -53,6 +83,11 @@ std::string regimesReportMarkdown(const json& r, const std::string& figures_note
   o << "**Verdict: " << (r.at("verdict") == "pass" ? "PASS" : "FAIL") << "** (every judged criterion of every "
     << "modeled regime at every speed). Criteria: `" << r.at("criteria_file").get<std::string>() << "`: *"
     << r.at("notice").get<std::string>() << "*.\n\n";
+  if (r.contains("verification") && r.at("verification").at("verdict_flips").get<int>() > 0)
+    o << "**The verdict is not confirmed by " << r.at("verification").at("engine").get<std::string>() << ": "
+      << r.at("verification").at("verdict_flips").get<int>()
+      << " of the governing cases change verdict on it (section \"Verification by "
+      << r.at("verification").at("engine").get<std::string>() << "\").**\n\n";
   o << "Vehicle `" << r.at("vehicle").get<std::string>() << "`, engine " << r.at("engine").get<std::string>()
     << ", damping " << r.at("damping").get<std::string>() << ", " << r.at("truck_type").get<std::string>()
     << " trucks; " << r.at("cases").get<int>() << " cases. Criteria are evaluated on the integrator's dense samples "
@@ -76,6 +111,7 @@ std::string regimesReportMarkdown(const json& r, const std::string& figures_note
     o << "| " << n.at("regime").get<std::string>() << " | not modeled | | | | | not modeled |\n";
   o << "\nThe worst speed is the one with the smallest margin as a fraction of its limit; the governing criterion "
     << "is the criterion with that margin.\n\n";
+  if (r.contains("verification")) verificationSection(o, r);
   if (!r.at("not_modeled").empty()) {
     o << "## Regimes not modeled\n\n";
     for (const json& n : r.at("not_modeled"))

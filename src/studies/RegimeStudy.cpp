@@ -334,6 +334,7 @@ nlohmann::json studyJson(const StudyResult& r, const Suite& suite) {
   }
   j["not_modeled"] = json::array();
   for (const NotModeled& n : r.not_modeled) j["not_modeled"].push_back({{"regime", n.regime}, {"reason", n.reason}});
+  if (r.verification) j["verification"] = regimeVerificationJson(*r.verification);
   j["jobs"] = r.jobs;
   j["wall_time_s"] = r.wall_time_s;
   return j;

@@ -15,6 +15,7 @@
 #include "output/TimeSeries.h"
 #include "sim/EngineSettings.h"
 #include "sim/Simulation.h"
+#include "studies/RegimeVerification.h"
 #include "studies/SuiteFiles.h"
 
 namespace railcar::studies {
@@ -55,6 +56,8 @@ struct StudyResult {
   std::size_t cases = 0;
   int jobs = 0;
   double wall_time_s = 0.0;
+  /// The governing cases rerun on a reference engine (verifyStudy; results.json "verification").
+  std::optional<RegimeVerification> verification;
 };
 
 /// The static reference of a case (studies/CriterionQuantity.h): every channel at the static

@@ -91,6 +91,43 @@ TEST(RegimesCommand, ResultsDoNotDependOnJobsAndTheVerdictSetsTheExitStatus) {
   EXPECT_NE(readText(d.file("cmp/compare.md")).find("| roll | <= 6 deg |"), std::string::npos);
 }
 
+// --verify-with: the governing cases rerun on the compiled engine; a roll limit set between the two
+// engines' values flips that case's verdict: exit 3, the flip named in results.json, report.md and
+// on the terminal.
+TEST(RegimesCommand, VerifyWithReportsEachGoverningCaseAndAFlippedVerdictExits3) {
+  TempDir d;
+  writeTinySuite(d, "6.0");
+  const std::string base = "regimes --engine closedform --no-plots --jobs 2 --verify-with compiled --verify-cases 2 ";
+  const auto ok = runRailcar(base + "--quiet --suite " + d.file("suite.yaml") + " --out " + d.file("ok"));
+  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  const auto a = nlohmann::json::parse(readText(d.file("ok/results.json")));
+  const auto& v = a.at("verification");
+  EXPECT_EQ(v.at("engine"), "compiled");
+  EXPECT_EQ(v.at("verdicts_agree"), true);
+  ASSERT_EQ(v.at("cases").size(), 2u);
+  const auto& c = v.at("cases")[0];   // the case of smallest margin: the rock regime's worst speed
+  EXPECT_EQ(c.at("regime"), "rock");
+  EXPECT_EQ(c.at("speed_mph"), a.at("regimes")[0].at("worst_speed_mph"));
+  EXPECT_EQ(c.at("criterion"), "roll");
+  EXPECT_EQ(c.at("value"), a.at("regimes")[0].at("governing").at("value"));
+  const double mine = c.at("value").get<double>(), ref = c.at("reference").get<double>();
+  ASSERT_NE(mine, ref);
+  EXPECT_NE(readText(d.file("ok/report.md")).find("## Verification by compiled"), std::string::npos);
+
+  // the limit between the two values: one engine passes the case, the other fails it
+  TempDir f;
+  writeTinySuite(f, std::to_string(0.5 * (mine + ref)));
+  const auto flip = runRailcar(base + "--suite " + f.file("suite.yaml") + " --out " + f.file("out"));
+  EXPECT_EQ(flip.exit_code, 3) << flip.err;
+  const auto j = nlohmann::json::parse(readText(f.file("out/results.json")));
+  EXPECT_EQ(j.at("verification").at("verdicts_agree"), false);
+  EXPECT_EQ(j.at("verification").at("verdict_flips"), 1);
+  EXPECT_EQ(j.at("verification").at("cases")[0].at("agrees"), false);
+  EXPECT_NE(j.at("verification").at("cases")[0].at("pass"), j.at("verification").at("cases")[0].at("reference_pass"));
+  EXPECT_NE(readText(f.file("out/report.md")).find("**NO: the verdict flips**"), std::string::npos);
+  EXPECT_NE(flip.out.find("<- VERDICT FLIPS"), std::string::npos) << flip.out;
+}
+
 bool isPng(const std::string& path) { return readText(path).substr(0, 8) == "\x89PNG\r\n\x1a\n"; }
 
 TEST(RegimesCommand, FiguresAreDrawnByPlotPyAndLinkedFromTheReport) {
