@@ -18,7 +18,7 @@ const std::vector<VerificationKeyInfo>& verificationKeyTable() {
       {K::Value, "value", "the study engine's value"},
       {K::Reference, "reference", "the reference engine's value"},
       {K::RelDiff, "rel_diff", "|value - reference| / max(|reference|, 1e-12)"},
-      {K::Branch, "branch", "a --direction sweep's case: up or down"},
+      {K::Branch, "branch", "a branch sweep's case (SweepDirection up, down, both): up or down"},
       {K::Regime, "regime", "a regime case: the regime's name"},
       {K::Criterion, "criterion", "a regime case: its governing criterion on the study engine"},
       {K::Unit, "unit", "the criterion's unit"},
