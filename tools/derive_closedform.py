@@ -233,6 +233,22 @@ ANGLES = [psi1, phi1, alpha1, psi2, phi2, alpha2, psi3, phi3, alpha3,
           psi4, phi4, alpha4, psi5, phi5, alpha5]
 eps = sp.Symbol("eps", real=True)
 
+# The generated functions read the sines and cosines of the angles from one table filled once
+# per evaluation (generated::trigonometry), not each from its own std::sin/std::cos calls.
+ANGLE_NAMES = [str(a) for a in ANGLES]
+TRIG = {}
+for a in ANGLES:
+    TRIG[S(a)] = sp.Symbol("s_" + str(a), real=True)
+    TRIG[C(a)] = sp.Symbol("c_" + str(a), real=True)
+
+
+def tabulated(expr):
+    """expr with sin(angle), cos(angle) replaced by the trigonometry table's entries."""
+    out = sp.sympify(expr).xreplace(TRIG)
+    left = out.atoms(sp.sin, sp.cos)
+    assert not left, "trigonometric terms outside the table: %s" % left
+    return out
+
 
 def T2(expr):
     """Second-order Taylor polynomial in the rotation angles (translations exact)."""
@@ -450,7 +466,7 @@ def cxx(expr):
 
 def emit_block(assignments, indent="  "):
     """assignments: list of (lhs, expr). Common subexpressions become locals."""
-    exprs = [a[1] for a in assignments]
+    exprs = [tabulated(a[1]) for a in assignments]
     repl, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("t"), optimizations=None)
     lines = [indent + "const double %s = %s;" % (s, cxx(v)) for s, v in repl]
     for (lhs, _), r in zip(assignments, reduced):
@@ -468,6 +484,11 @@ def unpack(indent="  "):
 
 def unpack_qd(indent="  "):
     return "\n".join(indent + "const double d%s = qd[%d]; (void)d%s;" % (n_, i, n_) for i, n_ in enumerate(Q_NAMES))
+
+
+def unpack_trig(indent="  "):
+    return "\n".join(indent + "const double s_%s = T.s[%d], c_%s = T.c[%d]; (void)s_%s; (void)c_%s;"
+                     % (a, i, a, i, a, a) for i, a in enumerate(ANGLE_NAMES))
 
 
 def unpack_params(indent="  "):
@@ -508,28 +529,43 @@ def generate_cpp(M, c, elements, points, variant):
             out.append('    "%s",' % name)
         out.append("};")
         out.append("")
+    # mass matrix
+    if variant == "paper":
+        out.append("void trigonometry(const double* q, Trigonometry& T) {")
+        # the angles as locals first: a store to T could alias q, and the compiler pairs the
+        # sin and cos of one local into one sincos call
+        for i, a in enumerate(ANGLE_NAMES):
+            out.append("  const double %s = q[%d];" % (a, Q_NAMES.index(a)))
+        for i, a in enumerate(ANGLE_NAMES):
+            out.append("  T.s[%d] = std::sin(%s);" % (i, a))
+            out.append("  T.c[%d] = std::cos(%s);" % (i, a))
+        out.append("}")
+        out.append("")
     out.append("namespace %s {" % variant)
     out.append("")
-    # mass matrix
-    out.append("void massMatrix(const double* q, const PaperSymbols& p, double* M) {")
+    out.append("void massMatrix(const double* q, const Trigonometry& T, const PaperSymbols& p, double* M) {")
     out.append(unpack())
+    out.append(unpack_trig())
     out.append(unpack_params())
     out.append("  for (int i = 0; i < %d; ++i) M[i] = 0.0;" % (n * n))
     assigns = [("M[%d]" % (i * n + j), M[i, j]) for i in range(n) for j in range(n) if M[i, j] != 0]
     out.append(emit_block(assigns))
     out.append("}")
     out.append("")
-    out.append("void velocityTerms(const double* q, const double* qd, const PaperSymbols& p, double* c) {")
+    out.append("void velocityTerms(const double* q, const double* qd, const Trigonometry& T, const PaperSymbols& p,")
+    out.append("                   double* c) {")
     out.append(unpack())
+    out.append(unpack_trig())
     out.append(unpack_qd())
     out.append(unpack_params())
     out.append("  for (int i = 0; i < %d; ++i) c[i] = 0.0;" % n)
     out.append(emit_block([("c[%d]" % i, c[i]) for i in range(n) if c[i] != 0]))
     out.append("}")
     out.append("")
-    out.append("void deflections(const double* q, const double* u, const double* ud, const PaperSymbols& p,")
-    out.append("                 double* g, double* J, double* g_input_rate) {")
+    out.append("void deflections(const double* q, const double* u, const double* ud, const Trigonometry& T,")
+    out.append("                 const PaperSymbols& p, double* g, double* J, double* g_input_rate) {")
     out.append(unpack())
+    out.append(unpack_trig())
     out.append(unpack_params())
     out.append("\n".join("  const double %s = u[%d]; (void)%s;" % (nm, i, nm) for i, nm in enumerate(U_NAMES)))
     out.append("\n".join("  const double d%s = ud[%d]; (void)d%s;" % (nm, i, nm) for i, nm in enumerate(U_NAMES)))
@@ -547,9 +583,10 @@ def generate_cpp(M, c, elements, points, variant):
     out.append(lines)
     out.append("}")
     out.append("")
-    out.append("void carbodyPoints(const double* q, const double* qd, const PaperSymbols& p,")
+    out.append("void carbodyPoints(const double* q, const double* qd, const Trigonometry& T, const PaperSymbols& p,")
     out.append("                   double* position, double* J, double* convective) {")
     out.append(unpack())
+    out.append(unpack_trig())
     out.append(unpack_qd())
     out.append(unpack_params())
     out.append("  for (int i = 0; i < %d; ++i) J[i] = 0.0;" % (len(points) * n))
@@ -595,6 +632,15 @@ def generate_header(elements, points):
     lines += [
         "};",
         "",
+        "/// The sines and cosines of the %d rotation angles (%s), in that order: computed once" % (len(ANGLE_NAMES), ", ".join(ANGLE_NAMES[:3]) + ", ..."),
+        "/// per evaluation by trigonometry() and read by every function below.",
+        "inline constexpr int kNumAngles = %d;" % len(ANGLE_NAMES),
+        "struct Trigonometry {",
+        "  double s[kNumAngles];",
+        "  double c[kNumAngles];",
+        "};",
+        "void trigonometry(const double* q, Trigonometry& T);",
+        "",
         "/// Element names (in the order of g, J) and the paper's symbol for each.",
         "extern const char* const kElementNames[kNumElements];",
         "extern const char* const kElementPaperSymbols[kNumElements];",
@@ -604,15 +650,16 @@ def generate_header(elements, points):
         "struct Equations {",
         "  const char* variant;   // \"paper\" | \"corrected\"",
         "  /// M(q) = d2E/dqd2 (n x n).",
-        "  void (*massMatrix)(const double* q, const PaperSymbols& p, double* M);",
+        "  void (*massMatrix)(const double* q, const Trigonometry& T, const PaperSymbols& p, double* M);",
         "  /// c(q, qd) = (d/dq dE/dqd) qd - dE/dq, so that M qdd + c = Q.",
-        "  void (*velocityTerms)(const double* q, const double* qd, const PaperSymbols& p, double* c);",
+        "  void (*velocityTerms)(const double* q, const double* qd, const Trigonometry& T, const PaperSymbols& p,",
+        "                        double* c);",
         "  /// Deflection g_e(q, u) of every element, its Jacobian dg_e/dq (kNumElements x n)",
         "  /// and its explicit rate from the inputs, dg_e/du * ud.",
-        "  void (*deflections)(const double* q, const double* u, const double* ud, const PaperSymbols& p,",
-        "                      double* g, double* J, double* g_input_rate);",
+        "  void (*deflections)(const double* q, const double* u, const double* ud, const Trigonometry& T,",
+        "                      const PaperSymbols& p, double* g, double* J, double* g_input_rate);",
         "  /// Car-body points (T5000): position, Jacobian (kNumPoints x n) and (dJ/dt) qd.",
-        "  void (*carbodyPoints)(const double* q, const double* qd, const PaperSymbols& p,",
+        "  void (*carbodyPoints)(const double* q, const double* qd, const Trigonometry& T, const PaperSymbols& p,",
         "                        double* position, double* J, double* convective);",
         "};",
         "",

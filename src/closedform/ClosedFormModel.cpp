@@ -122,7 +122,9 @@ void ClosedFormModel::witnesses(double t, const Eigen::VectorXd& y, Eigen::Vecto
   const auto ud = packInputs(inputs, true);
   static thread_local Eigen::Matrix<double, kNE, kN, Eigen::RowMajor> J;
   std::array<double, kNE> g{}, g_rate{};
-  eq_->deflections(y.data(), u.data(), ud.data(), sym_, g.data(), J.data(), g_rate.data());
+  generated::Trigonometry T;
+  generated::trigonometry(y.data(), T);
+  eq_->deflections(y.data(), u.data(), ud.data(), T, sym_, g.data(), J.data(), g_rate.data());
   w.resize(numWitnesses());
   for (int i = 0; i < numWitnesses(); ++i) w[i] = g[clearance_elements_[i]];
 }
@@ -255,7 +257,9 @@ int ClosedFormModel::elementIndex(const std::string& name) const {
 Eigen::Matrix<double, kN, kN> ClosedFormModel::massMatrix(
     const Eigen::Ref<const Eigen::VectorXd>& q) const {
   Eigen::Matrix<double, kN, kN, Eigen::RowMajor> M;
-  eq_->massMatrix(q.data(), sym_, M.data());
+  generated::Trigonometry T;
+  generated::trigonometry(q.data(), T);
+  eq_->massMatrix(q.data(), T, sym_, M.data());
   return M;
 }
 
@@ -271,7 +275,9 @@ void ClosedFormModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>
   if (frozen) ud.fill(0.0);
 
   static thread_local Eigen::Matrix<double, kNE, kN, Eigen::RowMajor> J;
-  eq_->deflections(ev.q.data(), u.data(), ud.data(), sym_, ev.g.data(), J.data(),
+  generated::Trigonometry& T = ev.trig;   // every sine and cosine of this evaluation, once
+  generated::trigonometry(ev.q.data(), T);
+  eq_->deflections(ev.q.data(), u.data(), ud.data(), T, sym_, ev.g.data(), J.data(),
                          ev.g_input_rate.data());
   const Eigen::Matrix<double, kNE, 1> Jqd = J * ev.qd;
 
@@ -309,9 +315,9 @@ void ClosedFormModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>
     for (int i = 0; i < kN; ++i) Qf[i] -= weight_on_coordinate_lb_[i];
 
   Eigen::Matrix<double, kN, kN, Eigen::RowMajor> M;
-  eq_->massMatrix(ev.q.data(), sym_, M.data());
+  eq_->massMatrix(ev.q.data(), T, sym_, M.data());
   Eigen::Matrix<double, kN, 1> c;
-  eq_->velocityTerms(ev.q.data(), ev.qd.data(), sym_, c.data());
+  eq_->velocityTerms(ev.q.data(), ev.qd.data(), T, sym_, c.data());
   ev.qdd = mass_blocks_.solve(M, Qf - c);
 
   ev.kinetic_energy_in_lb = 0.5 * ev.qd.dot(M * ev.qd);
@@ -326,8 +332,7 @@ MassBlocks ClosedFormModel::findMassBlocks() const {
   // coincidence); the blocks are the connected components of that pattern.
   Eigen::Matrix<double, kN, 1> q;
   for (int i = 0; i < kN; ++i) q[i] = 0.0123 + 0.0071 * i;
-  Eigen::Matrix<double, kN, kN, Eigen::RowMajor> M;
-  eq_->massMatrix(q.data(), sym_, M.data());
+  const Eigen::Matrix<double, kN, kN> M = massMatrix(q);
   std::array<bool, kN * kN> nonzero{};
   for (int i = 0; i < kN; ++i)
     for (int j = 0; j < kN; ++j) nonzero[i * kN + j] = M(i, j) != 0.0 || M(j, i) != 0.0;
@@ -336,11 +341,9 @@ MassBlocks ClosedFormModel::findMassBlocks() const {
 
 Eigen::Matrix<double, kN, 1> ClosedFormModel::generalizedForces(const Evaluation& ev) const {
   // Q = M qdd + c; recomputed from the evaluation's accelerations.
-  Eigen::Matrix<double, kN, kN, Eigen::RowMajor> M;
-  eq_->massMatrix(ev.q.data(), sym_, M.data());
   Eigen::Matrix<double, kN, 1> c;
-  eq_->velocityTerms(ev.q.data(), ev.qd.data(), sym_, c.data());
-  return M * ev.qdd + c;
+  eq_->velocityTerms(ev.q.data(), ev.qd.data(), ev.trig, sym_, c.data());
+  return massMatrix(ev.q) * ev.qdd + c;
 }
 
 Eigen::VectorXd ClosedFormModel::stateAtRest(const Eigen::VectorXd& q) const {
@@ -368,9 +371,7 @@ Eigen::VectorXd ClosedFormModel::staticEquilibrium(const RailInputs& inputs) {
   Evaluation ev;
   auto residual = [&](const Eigen::VectorXd& q) {
     evaluate(0.0, q, zero, ev, &inputs);
-    Eigen::Matrix<double, kN, kN, Eigen::RowMajor> M;
-    eq_->massMatrix(q.data(), sym_, M.data());
-    return Eigen::VectorXd(M * ev.qdd);
+    return Eigen::VectorXd(massMatrix(q) * ev.qdd);
   };
   return solver::solveStaticEquilibrium(residual, kN, 1e-9 * weight_on_coordinate_lb_[Z1], "closedform", coordinateNames(), likelyParametersFor);
 }
@@ -389,7 +390,7 @@ void ClosedFormModel::channels(double t, const Eigen::VectorXd& y, std::vector<d
   // front/rear roof lateral, front/rear floor lateral)
   std::array<double, generated::kNumPoints> pos{}, conv{};
   Eigen::Matrix<double, generated::kNumPoints, kN, Eigen::RowMajor> JP;
-  eq_->carbodyPoints(ev.q.data(), ev.qd.data(), sym_, pos.data(), JP.data(), conv.data());
+  eq_->carbodyPoints(ev.q.data(), ev.qd.data(), ev.trig, sym_, pos.data(), JP.data(), conv.data());
   const Eigen::Matrix<double, generated::kNumPoints, 1> acc =
       JP * ev.qdd + Eigen::Map<Eigen::Matrix<double, generated::kNumPoints, 1>>(conv.data());
   for (int k = 0; k < generated::kNumPoints; ++k) in.t5000_accel_in_per_s2[k] = acc[k];

@@ -59,6 +59,7 @@ struct Evaluation {
   double potential_energy_in_lb = 0.0;         // springs + gravity
   double dissipated_power_in_lb_per_s = 0.0;   // sum F_damper gdot >= 0
   double input_power_in_lb_per_s = 0.0;        // work rate of the rail and coupler inputs
+  generated::Trigonometry trig;                // sines and cosines of the angles of q
 };
 
 struct ClosedFormOptions {

@@ -127,7 +127,9 @@ TEST(ClosedFormLagrange, VelocityTermsMatchFiniteDifferencesOfKineticEnergy) {
       dE_dq[j] = (energy(qp) - energy(qm)) / (2 * h);
     }
     Eigen::Matrix<double, kN, 1> c;
-    eq.velocityTerms(q.data(), qd.data(), m.symbols(), c.data());
+    generated::Trigonometry T;
+    generated::trigonometry(q.data(), T);
+    eq.velocityTerms(q.data(), qd.data(), T, m.symbols(), c.data());
     const Eigen::VectorXd lhs = dp_dt - dE_dq;
     const Eigen::VectorXd rhs = m.massMatrix(q) * qdd + c;
     EXPECT_LT((lhs - rhs).lpNorm<Eigen::Infinity>(), 1e-6 * rhs.lpNorm<Eigen::Infinity>())

@@ -60,6 +60,15 @@ struct PaperSymbols {
   double hc;
 };
 
+/// The sines and cosines of the 15 rotation angles (psi1, phi1, alpha1, ...), in that order: computed once
+/// per evaluation by trigonometry() and read by every function below.
+inline constexpr int kNumAngles = 15;
+struct Trigonometry {
+  double s[kNumAngles];
+  double c[kNumAngles];
+};
+void trigonometry(const double* q, Trigonometry& T);
+
 /// Element names (in the order of g, J) and the paper's symbol for each.
 extern const char* const kElementNames[kNumElements];
 extern const char* const kElementPaperSymbols[kNumElements];
@@ -69,15 +78,16 @@ extern const char* const kPointNames[kNumPoints];
 struct Equations {
   const char* variant;   // "paper" | "corrected"
   /// M(q) = d2E/dqd2 (n x n).
-  void (*massMatrix)(const double* q, const PaperSymbols& p, double* M);
+  void (*massMatrix)(const double* q, const Trigonometry& T, const PaperSymbols& p, double* M);
   /// c(q, qd) = (d/dq dE/dqd) qd - dE/dq, so that M qdd + c = Q.
-  void (*velocityTerms)(const double* q, const double* qd, const PaperSymbols& p, double* c);
+  void (*velocityTerms)(const double* q, const double* qd, const Trigonometry& T, const PaperSymbols& p,
+                        double* c);
   /// Deflection g_e(q, u) of every element, its Jacobian dg_e/dq (kNumElements x n)
   /// and its explicit rate from the inputs, dg_e/du * ud.
-  void (*deflections)(const double* q, const double* u, const double* ud, const PaperSymbols& p,
-                      double* g, double* J, double* g_input_rate);
+  void (*deflections)(const double* q, const double* u, const double* ud, const Trigonometry& T,
+                      const PaperSymbols& p, double* g, double* J, double* g_input_rate);
   /// Car-body points (T5000): position, Jacobian (kNumPoints x n) and (dJ/dt) qd.
-  void (*carbodyPoints)(const double* q, const double* qd, const PaperSymbols& p,
+  void (*carbodyPoints)(const double* q, const double* qd, const Trigonometry& T, const PaperSymbols& p,
                         double* position, double* J, double* convective);
 };
 
