@@ -50,6 +50,7 @@ q = sp.symbols(Q_NAMES, real=True)
 qd = sp.symbols(["d" + n for n in Q_NAMES], real=True)
 Q = dict(zip(Q_NAMES, q))
 QD = dict(zip(Q_NAMES, qd))
+QDD = sp.symbols(["dd" + n for n in Q_NAMES], real=True)   # accelerations (carbodyPoints)
 
 # Inputs u: rail vertical V1..V8, rail lateral R9..R16 (App. C-5), coupler ys (App. A q2).
 U_NAMES = ["V%d" % i for i in range(1, 9)] + ["R%d" % i for i in range(9, 17)] + ["ys"]
@@ -464,14 +465,15 @@ def cxx(expr):
     return sp.ccode(expr, standard="C99").replace("sin(", "std::sin(").replace("cos(", "std::cos(")
 
 
-def emit_block(assignments, indent="  "):
-    """assignments: list of (lhs, expr). Common subexpressions become locals."""
+def emit_block(assignments, indent="  ", write_zeros=False):
+    """assignments: list of (lhs, expr). Common subexpressions become locals; lhs with a zero
+    expression are left alone unless write_zeros."""
     exprs = [tabulated(a[1]) for a in assignments]
     repl, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("t"), optimizations=None)
     lines = [indent + "const double %s = %s;" % (s, cxx(v)) for s, v in repl]
     for (lhs, _), r in zip(assignments, reduced):
-        if r != 0:
-            lines.append(indent + "%s = %s;" % (lhs, cxx(r)))
+        if r != 0 or write_zeros:
+            lines.append(indent + "%s = %s;" % (lhs, cxx(r) if r != 0 else "0.0"))
     return "\n".join(lines)
 
 
@@ -562,50 +564,63 @@ def generate_cpp(M, c, elements, points, variant):
     out.append(emit_block([("c[%d]" % i, c[i]) for i in range(n) if c[i] != 0]))
     out.append("}")
     out.append("")
-    out.append("void deflections(const double* q, const double* u, const double* ud, const Trigonometry& T,")
-    out.append("                 const PaperSymbols& p, double* g, double* J, double* g_input_rate) {")
+    # The element Jacobians J = dg/dq are sparse (a few coordinates per element): they are never
+    # stored; the generated code forms gdot = J qd + dg/du ud and Q = -J^T F from their non-zeros.
+    out.append("void deflections(const double* q, const double* u, const Trigonometry& T, const PaperSymbols& p,")
+    out.append("                 double* g) {")
     out.append(unpack())
     out.append(unpack_trig())
     out.append(unpack_params())
     out.append("\n".join("  const double %s = u[%d]; (void)%s;" % (nm, i, nm) for i, nm in enumerate(U_NAMES)))
-    out.append("\n".join("  const double d%s = ud[%d]; (void)d%s;" % (nm, i, nm) for i, nm in enumerate(U_NAMES)))
-    out.append("  for (int i = 0; i < %d; ++i) J[i] = 0.0;" % (ne * n))
-    assigns = []
-    for k, (name, sym, g, J, gt, term) in enumerate(elements):
-        assigns.append(("g[%d]" % k, g))
-        for j in range(n):
-            if J[j] != 0:
-                assigns.append(("J[%d]" % (k * n + j), J[j]))
-        assigns.append(("g_input_rate[%d]" % k, gt))
-    # g_input_rate must be written even when zero
-    lines = emit_block(assigns)
-    out.append("  for (int i = 0; i < %d; ++i) g_input_rate[i] = 0.0;" % ne)
-    out.append(lines)
+    out.append(emit_block([("g[%d]" % k, el[2]) for k, el in enumerate(elements)], write_zeros=True))
     out.append("}")
     out.append("")
-    out.append("void carbodyPoints(const double* q, const double* qd, const Trigonometry& T, const PaperSymbols& p,")
-    out.append("                   double* position, double* J, double* convective) {")
+    out.append("void deflectionRates(const double* q, const double* qd, const double* ud, const Trigonometry& T,")
+    out.append("                     const PaperSymbols& p, double* gdot, double* g_input_rate) {")
     out.append(unpack())
     out.append(unpack_trig())
     out.append(unpack_qd())
     out.append(unpack_params())
-    out.append("  for (int i = 0; i < %d; ++i) J[i] = 0.0;" % (len(points) * n))
+    out.append("\n".join("  const double d%s = ud[%d]; (void)d%s;" % (nm, i, nm) for i, nm in enumerate(U_NAMES)))
+    assigns = []
+    for k, (name, sym, g, J, gt, term) in enumerate(elements):
+        assigns.append(("gdot[%d]" % k, sp.Add(*[J[j] * qd[j] for j in range(n) if J[j] != 0]) + gt))
+        assigns.append(("g_input_rate[%d]" % k, gt))
+    out.append(emit_block(assigns, write_zeros=True))
+    out.append("}")
+    out.append("")
+    out.append("void elementForces(const double* q, const Trigonometry& T, const PaperSymbols& p, const double* F,")
+    out.append("                   double* Q) {")
+    out.append(unpack())
+    out.append(unpack_trig())
+    out.append(unpack_params())
+    out.append("\n".join("  const double F%d = F[%d];" % (k, k) for k in range(ne)))
+    Fs = sp.symbols("F0:%d" % ne, real=True)
+    assigns = [("Q[%d]" % j, -sp.Add(*[el[3][j] * Fs[k] for k, el in enumerate(elements) if el[3][j] != 0]))
+               for j in range(n)]
+    out.append(emit_block(assigns, write_zeros=True))
+    out.append("}")
+    out.append("")
+    out.append("void carbodyPoints(const double* q, const double* qd, const double* qdd, const Trigonometry& T,")
+    out.append("                   const PaperSymbols& p, double* position, double* acceleration) {")
+    out.append(unpack())
+    out.append(unpack_trig())
+    out.append(unpack_qd())
+    out.append("\n".join("  const double dd%s = qdd[%d]; (void)dd%s;" % (n_, i, n_) for i, n_ in enumerate(Q_NAMES)))
+    out.append(unpack_params())
     assigns = []
     for k, (name, pos, J, conv) in enumerate(points):
         assigns.append(("position[%d]" % k, pos))
-        for j in range(n):
-            if J[j] != 0:
-                assigns.append(("J[%d]" % (k * n + j), J[j]))
-        assigns.append(("convective[%d]" % k, conv))
-    out.append("  for (int i = 0; i < %d; ++i) convective[i] = 0.0;" % len(points))
-    out.append(emit_block(assigns))
+        assigns.append(("acceleration[%d]" % k, sp.Add(*[J[j] * QDD[j] for j in range(n) if J[j] != 0]) + conv))
+    out.append(emit_block(assigns, write_zeros=True))
     out.append("}")
     out.append("")
     out.append("}  // namespace %s" % variant)
     out.append("")
     out.append("const Equations k%sEquations = {\"%s\", %s::massMatrix, %s::velocityTerms, %s::deflections,"
                % (variant.capitalize(), variant, variant, variant, variant))
-    out.append("                                  %s::carbodyPoints};" % variant)
+    out.append("                                  %s::deflectionRates, %s::elementForces, %s::carbodyPoints};"
+               % (variant, variant, variant))
     out.append("")
     out.append("}  // namespace railcar::closedform::generated")
     return "\n".join(out) + "\n"
@@ -654,13 +669,20 @@ def generate_header(elements, points):
         "  /// c(q, qd) = (d/dq dE/dqd) qd - dE/dq, so that M qdd + c = Q.",
         "  void (*velocityTerms)(const double* q, const double* qd, const Trigonometry& T, const PaperSymbols& p,",
         "                        double* c);",
-        "  /// Deflection g_e(q, u) of every element, its Jacobian dg_e/dq (kNumElements x n)",
-        "  /// and its explicit rate from the inputs, dg_e/du * ud.",
-        "  void (*deflections)(const double* q, const double* u, const double* ud, const Trigonometry& T,",
-        "                      const PaperSymbols& p, double* g, double* J, double* g_input_rate);",
-        "  /// Car-body points (T5000): position, Jacobian (kNumPoints x n) and (dJ/dt) qd.",
-        "  void (*carbodyPoints)(const double* q, const double* qd, const Trigonometry& T, const PaperSymbols& p,",
-        "                        double* position, double* J, double* convective);",
+        "  /// Deflection g_e(q, u) of every element (kNumElements).",
+        "  void (*deflections)(const double* q, const double* u, const Trigonometry& T, const PaperSymbols& p,",
+        "                      double* g);",
+        "  /// Its rate gdot_e = dg_e/dq qd + dg_e/du ud, and the explicit rate from the inputs alone,",
+        "  /// g_input_rate_e = dg_e/du ud (the Jacobian's non-zeros only; J is never stored).",
+        "  void (*deflectionRates)(const double* q, const double* qd, const double* ud, const Trigonometry& T,",
+        "                          const PaperSymbols& p, double* gdot, double* g_input_rate);",
+        "  /// The generalized forces of element forces F_e acting along their deflections:",
+        "  /// Q = -sum_e F_e dg_e/dq (n).",
+        "  void (*elementForces)(const double* q, const Trigonometry& T, const PaperSymbols& p, const double* F,",
+        "                        double* Q);",
+        "  /// Car-body points (T5000): position and acceleration J qdd + (dJ/dt) qd.",
+        "  void (*carbodyPoints)(const double* q, const double* qd, const double* qdd, const Trigonometry& T,",
+        "                        const PaperSymbols& p, double* position, double* acceleration);",
         "};",
         "",
         "/// The paper's energies (App. A), PaperEquations.cpp.",

@@ -117,14 +117,11 @@ ClosedFormModel::ClosedFormModel(const VehicleParameters& v, const Scenario& sce
 
 void ClosedFormModel::witnesses(double t, const Eigen::VectorXd& y, Eigen::VectorXd& w) {
   // the deflections alone (no forces, no solve): g(q, u(t))
-  const RailInputs inputs = track_.at(t);
-  const auto u = packInputs(inputs, false);
-  const auto ud = packInputs(inputs, true);
-  static thread_local Eigen::Matrix<double, kNE, kN, Eigen::RowMajor> J;
-  std::array<double, kNE> g{}, g_rate{};
+  const auto u = packInputs(track_.at(t), false);
+  std::array<double, kNE> g;
   generated::Trigonometry T;
   generated::trigonometry(y.data(), T);
-  eq_->deflections(y.data(), u.data(), ud.data(), T, sym_, g.data(), J.data(), g_rate.data());
+  eq_->deflections(y.data(), u.data(), T, sym_, g.data());
   w.resize(numWitnesses());
   for (int i = 0; i < numWitnesses(); ++i) w[i] = g[clearance_elements_[i]];
 }
@@ -274,19 +271,16 @@ void ClosedFormModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>
   auto ud = packInputs(ev.inputs, true);
   if (frozen) ud.fill(0.0);
 
-  static thread_local Eigen::Matrix<double, kNE, kN, Eigen::RowMajor> J;
   generated::Trigonometry& T = ev.trig;   // every sine and cosine of this evaluation, once
   generated::trigonometry(ev.q.data(), T);
-  eq_->deflections(ev.q.data(), u.data(), ud.data(), T, sym_, ev.g.data(), J.data(),
-                         ev.g_input_rate.data());
-  const Eigen::Matrix<double, kNE, 1> Jqd = J * ev.qd;
+  eq_->deflections(ev.q.data(), u.data(), T, sym_, ev.g.data());
+  eq_->deflectionRates(ev.q.data(), ev.qd.data(), ud.data(), T, sym_, ev.gdot.data(), ev.g_input_rate.data());
 
   Eigen::Matrix<double, kNE, 1> F;  // total force of each element along its deflection
   double V = 0.0, P_diss = 0.0, P_in = 0.0;
   for (int k = 0; k < kNE; ++k) {
     const Element& e = elements_[k];
     const double gk = ev.g[k];
-    ev.gdot[k] = Jqd[k] + ev.g_input_rate[k];
     ev.engaged[k] = e.law == ElementLaw::Spring || gk < 0.0;
     const double fs = ev.engaged[k] && spring_on_[k] ? e.stiffness_lb_per_in * gk : 0.0;
     if (ev.engaged[k]) V += 0.5 * e.stiffness_lb_per_in * gk * gk;
@@ -310,7 +304,8 @@ void ClosedFormModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>
   }
   for (int i = 0; i < kN; ++i) V += weight_on_coordinate_lb_[i] * ev.q[i];
 
-  Eigen::Matrix<double, kN, 1> Qf = -(J.transpose() * F);
+  Eigen::Matrix<double, kN, 1> Qf;   // -J^T F
+  eq_->elementForces(ev.q.data(), T, sym_, F.data(), Qf.data());
   if (gravity_on_)
     for (int i = 0; i < kN; ++i) Qf[i] -= weight_on_coordinate_lb_[i];
 
@@ -388,12 +383,9 @@ void ClosedFormModel::channels(double t, const Eigen::VectorXd& y, std::vector<d
   in.travel_to_solid_in = sym_.TL;
   // T5000 points: a = J qdd + (dJ/dt) qd, in the generated order (front/rear vertical,
   // front/rear roof lateral, front/rear floor lateral)
-  std::array<double, generated::kNumPoints> pos{}, conv{};
-  Eigen::Matrix<double, generated::kNumPoints, kN, Eigen::RowMajor> JP;
-  eq_->carbodyPoints(ev.q.data(), ev.qd.data(), ev.trig, sym_, pos.data(), JP.data(), conv.data());
-  const Eigen::Matrix<double, generated::kNumPoints, 1> acc =
-      JP * ev.qdd + Eigen::Map<Eigen::Matrix<double, generated::kNumPoints, 1>>(conv.data());
-  for (int k = 0; k < generated::kNumPoints; ++k) in.t5000_accel_in_per_s2[k] = acc[k];
+  std::array<double, generated::kNumPoints> pos;
+  eq_->carbodyPoints(ev.q.data(), ev.qd.data(), ev.qdd.data(), ev.trig, sym_, pos.data(),
+                     in.t5000_accel_in_per_s2.data());
   channels::assemblePaperStateChannels(in, ev.qdd.data(), ev.kinetic_energy_in_lb, ev.potential_energy_in_lb, y.data(),
                                        static_cast<std::size_t>(y.size()), freight_channels_, out);
 }

@@ -82,13 +82,20 @@ struct Equations {
   /// c(q, qd) = (d/dq dE/dqd) qd - dE/dq, so that M qdd + c = Q.
   void (*velocityTerms)(const double* q, const double* qd, const Trigonometry& T, const PaperSymbols& p,
                         double* c);
-  /// Deflection g_e(q, u) of every element, its Jacobian dg_e/dq (kNumElements x n)
-  /// and its explicit rate from the inputs, dg_e/du * ud.
-  void (*deflections)(const double* q, const double* u, const double* ud, const Trigonometry& T,
-                      const PaperSymbols& p, double* g, double* J, double* g_input_rate);
-  /// Car-body points (T5000): position, Jacobian (kNumPoints x n) and (dJ/dt) qd.
-  void (*carbodyPoints)(const double* q, const double* qd, const Trigonometry& T, const PaperSymbols& p,
-                        double* position, double* J, double* convective);
+  /// Deflection g_e(q, u) of every element (kNumElements).
+  void (*deflections)(const double* q, const double* u, const Trigonometry& T, const PaperSymbols& p,
+                      double* g);
+  /// Its rate gdot_e = dg_e/dq qd + dg_e/du ud, and the explicit rate from the inputs alone,
+  /// g_input_rate_e = dg_e/du ud (the Jacobian's non-zeros only; J is never stored).
+  void (*deflectionRates)(const double* q, const double* qd, const double* ud, const Trigonometry& T,
+                          const PaperSymbols& p, double* gdot, double* g_input_rate);
+  /// The generalized forces of element forces F_e acting along their deflections:
+  /// Q = -sum_e F_e dg_e/dq (n).
+  void (*elementForces)(const double* q, const Trigonometry& T, const PaperSymbols& p, const double* F,
+                        double* Q);
+  /// Car-body points (T5000): position and acceleration J qdd + (dJ/dt) qd.
+  void (*carbodyPoints)(const double* q, const double* qd, const double* qdd, const Trigonometry& T,
+                        const PaperSymbols& p, double* position, double* acceleration);
 };
 
 /// The paper's energies (App. A), PaperEquations.cpp.
