@@ -497,6 +497,27 @@ def unpack_params(indent="  "):
     return "\n".join(indent + "const double %s = p.%s; (void)%s;" % (n_, n_, n_) for n_ in P_NAMES)
 
 
+def mass_blocks(M):
+    """The connected components of M's pattern, each ascending, ordered by their first
+    coordinate: the blocks massMatrix writes and MassBlocks solves."""
+    n = M.shape[0]
+    component = list(range(n))
+
+    def root(i):
+        while component[i] != i:
+            i = component[i]
+        return i
+
+    for i in range(n):
+        for j in range(n):
+            if M[i, j] != 0 or M[j, i] != 0:
+                component[root(j)] = root(i)
+    blocks = {}
+    for i in range(n):
+        blocks.setdefault(root(i), []).append(i)
+    return sorted(blocks.values())
+
+
 def generate_cpp(M, c, elements, points, variant):
     """variant "paper" (also defines the name tables) or "corrected"."""
     n = len(q)
@@ -545,13 +566,21 @@ def generate_cpp(M, c, elements, points, variant):
         out.append("")
     out.append("namespace %s {" % variant)
     out.append("")
+    # mass matrix, block by block (the connected components of its pattern), each block dense
+    blocks = mass_blocks(M)
+    out.append("const int kMassBlockStart[%d] = {%s};" % (len(blocks) + 1, ", ".join(
+        str(sum(len(b) for b in blocks[:k])) for k in range(len(blocks) + 1))))
+    out.append("const int kMassBlockCoordinates[%d] = {%s};" % (n, ", ".join(str(i) for b in blocks for i in b)))
+    out.append("")
     out.append("void massMatrix(const double* q, const Trigonometry& T, const PaperSymbols& p, double* M) {")
     out.append(unpack())
     out.append(unpack_trig())
     out.append(unpack_params())
-    out.append("  for (int i = 0; i < %d; ++i) M[i] = 0.0;" % (n * n))
-    assigns = [("M[%d]" % (i * n + j), M[i, j]) for i in range(n) for j in range(n) if M[i, j] != 0]
-    out.append(emit_block(assigns))
+    assigns, offset = [], 0
+    for b in blocks:
+        assigns += [("M[%d]" % (offset + a * len(b) + c), M[i, j]) for a, i in enumerate(b) for c, j in enumerate(b)]
+        offset += len(b) ** 2
+    out.append(emit_block(assigns, write_zeros=True))
     out.append("}")
     out.append("")
     out.append("void velocityTerms(const double* q, const double* qd, const Trigonometry& T, const PaperSymbols& p,")
@@ -617,8 +646,10 @@ def generate_cpp(M, c, elements, points, variant):
     out.append("")
     out.append("}  // namespace %s" % variant)
     out.append("")
-    out.append("const Equations k%sEquations = {\"%s\", %s::massMatrix, %s::velocityTerms, %s::deflections,"
-               % (variant.capitalize(), variant, variant, variant, variant))
+    out.append("const Equations k%sEquations = {\"%s\", %d, %s::kMassBlockStart, %s::kMassBlockCoordinates,"
+               % (variant.capitalize(), variant, len(blocks), variant, variant))
+    out.append("                                  %s::massMatrix, %s::velocityTerms, %s::deflections,"
+               % (variant, variant, variant))
     out.append("                                  %s::deflectionRates, %s::elementForces, %s::carbodyPoints};"
                % (variant, variant, variant))
     out.append("")
@@ -664,7 +695,14 @@ def generate_header(elements, points):
         "/// One variant of the equations (the same elements and points in the same order).",
         "struct Equations {",
         "  const char* variant;   // \"paper\" | \"corrected\"",
-        "  /// M(q) = d2E/dqd2 (n x n).",
+        "  /// The blocks of M (the connected components of its pattern; M is zero outside them):",
+        "  /// block k holds the coordinates mass_block_coordinates[mass_block_start[k] ..",
+        "  /// mass_block_start[k + 1]), ascending; blocks ordered by their first coordinate.",
+        "  int num_mass_blocks;",
+        "  const int* mass_block_start;         // num_mass_blocks + 1",
+        "  const int* mass_block_coordinates;   // n",
+        "  /// M(q) = d2E/dqd2, block by block: each block's n_k x n_k entries row-major, one block",
+        "  /// after the other (sum n_k^2 <= n^2 values).",
         "  void (*massMatrix)(const double* q, const Trigonometry& T, const PaperSymbols& p, double* M);",
         "  /// c(q, qd) = (d/dq dE/dqd) qd - dE/dq, so that M qdd + c = Q.",
         "  void (*velocityTerms)(const double* q, const double* qd, const Trigonometry& T, const PaperSymbols& p,",

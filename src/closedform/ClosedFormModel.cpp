@@ -110,7 +110,7 @@ ClosedFormModel::ClosedFormModel(const VehicleParameters& v, const Scenario& sce
   damper_on_.fill(true);
   for (int c = 0; c < channels::kChannelElements; ++c)
     channel_elements_[c] = elementIndex(channels::channelElementNames()[c]);
-  mass_blocks_ = findMassBlocks();
+  mass_blocks_ = MassBlocks(eq_->num_mass_blocks, eq_->mass_block_start, eq_->mass_block_coordinates);
   for (int k = 0; k < kNE; ++k)
     if (elements_[k].law == ElementLaw::Clearance) clearance_elements_.push_back(k);
 }
@@ -253,11 +253,11 @@ int ClosedFormModel::elementIndex(const std::string& name) const {
 
 Eigen::Matrix<double, kN, kN> ClosedFormModel::massMatrix(
     const Eigen::Ref<const Eigen::VectorXd>& q) const {
-  Eigen::Matrix<double, kN, kN, Eigen::RowMajor> M;
+  MassBlocks::Packed M;
   generated::Trigonometry T;
   generated::trigonometry(q.data(), T);
   eq_->massMatrix(q.data(), T, sym_, M.data());
-  return M;
+  return mass_blocks_.unpack(M.data());
 }
 
 void ClosedFormModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
@@ -309,29 +309,16 @@ void ClosedFormModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>
   if (gravity_on_)
     for (int i = 0; i < kN; ++i) Qf[i] -= weight_on_coordinate_lb_[i];
 
-  Eigen::Matrix<double, kN, kN, Eigen::RowMajor> M;
+  MassBlocks::Packed M;   // block by block (closedform/MassBlocks.h)
   eq_->massMatrix(ev.q.data(), T, sym_, M.data());
   Eigen::Matrix<double, kN, 1> c;
   eq_->velocityTerms(ev.q.data(), ev.qd.data(), T, sym_, c.data());
-  ev.qdd = mass_blocks_.solve(M, Qf - c);
+  ev.qdd = mass_blocks_.solve(M.data(), Qf - c);
 
-  ev.kinetic_energy_in_lb = 0.5 * ev.qd.dot(M * ev.qd);
+  ev.kinetic_energy_in_lb = 0.5 * mass_blocks_.quadraticForm(M.data(), ev.qd);
   ev.potential_energy_in_lb = V;
   ev.dissipated_power_in_lb_per_s = P_diss;
   ev.input_power_in_lb_per_s = P_in;
-}
-
-MassBlocks ClosedFormModel::findMassBlocks() const {
-  // The pattern of M from the generated function at a generic configuration (every angle and
-  // offset a distinct non-round value, so that no structurally non-zero entry vanishes by
-  // coincidence); the blocks are the connected components of that pattern.
-  Eigen::Matrix<double, kN, 1> q;
-  for (int i = 0; i < kN; ++i) q[i] = 0.0123 + 0.0071 * i;
-  const Eigen::Matrix<double, kN, kN> M = massMatrix(q);
-  std::array<bool, kN * kN> nonzero{};
-  for (int i = 0; i < kN; ++i)
-    for (int j = 0; j < kN; ++j) nonzero[i * kN + j] = M(i, j) != 0.0 || M(j, i) != 0.0;
-  return MassBlocks(nonzero);
 }
 
 Eigen::Matrix<double, kN, 1> ClosedFormModel::generalizedForces(const Evaluation& ev) const {

@@ -134,8 +134,7 @@ class ClosedFormModel : public Engine {
   std::array<int, channels::kChannelElements> channel_elements_{};
   std::vector<int> clearance_elements_;   // the witnesses' elements   // element of each channel element
   /// The block structure of M (block diagonal by body in the paper variant; the corrected
-  /// variant couples the car body and the bolsters), found once from the generated M.
-  MassBlocks findMassBlocks() const;
+  /// variant couples the car body and the bolsters), as the generator found it.
   MassBlocks mass_blocks_;
   mutable long evaluations_ = 0;
 };

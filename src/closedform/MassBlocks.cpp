@@ -7,7 +7,36 @@
 
 namespace railcar::closedform {
 
-MassBlocks::MassBlocks() : index_(kN), start_{0, kN} { std::iota(index_.begin(), index_.end(), 0); }
+namespace {
+
+/// x = A^-1 b for one symmetric block of N coordinates (N fixed, or Eigen::Dynamic up to kN):
+/// Cholesky, or the pivoted LDLT for a block that is not positive definite.
+template <int N>
+void solveBlock(int n, const double* packed, const int* idx, const MassBlocks::Vector& r,
+                MassBlocks::Vector& x) {
+  constexpr int kMax = N == Eigen::Dynamic ? MassBlocks::kN : N;
+  using Block = Eigen::Matrix<double, N, N, 0, kMax, kMax>;   // no heap
+  using BlockVector = Eigen::Matrix<double, N, 1, 0, kMax, 1>;
+  // the packed block is row-major; a symmetric block reads the same column-major
+  const Block A = Eigen::Map<const Block>(packed, n, n);
+  BlockVector b(n);
+  for (int i = 0; i < n; ++i) b[i] = r[idx[i]];
+  const Eigen::LLT<Block> llt(A);
+  const BlockVector xb = llt.info() == Eigen::Success ? BlockVector(llt.solve(b)) : BlockVector(A.ldlt().solve(b));
+  for (int i = 0; i < n; ++i) x[idx[i]] = xb[i];
+}
+
+}  // namespace
+
+MassBlocks::MassBlocks() : index_(kN), start_{0, kN} {
+  std::iota(index_.begin(), index_.end(), 0);
+  setOffsets();
+}
+
+MassBlocks::MassBlocks(int num_blocks, const int* start, const int* coordinates)
+    : index_(coordinates, coordinates + start[num_blocks]), start_(start, start + num_blocks + 1) {
+  setOffsets();
+}
 
 MassBlocks::MassBlocks(const std::array<bool, kN * kN>& nonzero) {
   std::array<int, kN> component;
@@ -34,36 +63,77 @@ MassBlocks::MassBlocks(const std::array<bool, kN * kN>& nonzero) {
       if (component[i] == c) index_.push_back(i);
     start_.push_back(static_cast<int>(index_.size()));
   }
+  setOffsets();
+}
+
+void MassBlocks::setOffsets() {
+  offset_.assign(1, 0);
+  for (int k = 0; k < numBlocks(); ++k) {
+    const int n = start_[k + 1] - start_[k];
+    offset_.push_back(offset_.back() + n * n);
+  }
 }
 
 std::vector<int> MassBlocks::block(int k) const {
   return std::vector<int>(index_.begin() + start_[k], index_.begin() + start_[k + 1]);
 }
 
-MassBlocks::Vector MassBlocks::solve(const Matrix& M, const Vector& r) const {
-  using Block = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kN, kN>;   // no heap
-  using BlockVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kN, 1>;
-  Vector x;
-  for (int k = 0; k + 1 < static_cast<int>(start_.size()); ++k) {
+void MassBlocks::pack(const Matrix& M, double* packed) const {
+  for (int k = 0; k < numBlocks(); ++k) {
     const int* idx = index_.data() + start_[k];
     const int n = start_[k + 1] - start_[k];
-    if (n == 1) {   // a single mass or inertia
-      x[idx[0]] = r[idx[0]] / M(idx[0], idx[0]);
-      continue;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) packed[offset_[k] + i * n + j] = M(idx[i], idx[j]);
+  }
+}
+
+MassBlocks::Matrix MassBlocks::unpack(const double* packed) const {
+  Matrix M = Matrix::Zero();
+  for (int k = 0; k < numBlocks(); ++k) {
+    const int* idx = index_.data() + start_[k];
+    const int n = start_[k + 1] - start_[k];
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) M(idx[i], idx[j]) = packed[offset_[k] + i * n + j];
+  }
+  return M;
+}
+
+MassBlocks::Vector MassBlocks::solve(const double* packed, const Vector& r) const {
+  Vector x;
+  for (int k = 0; k < numBlocks(); ++k) {
+    const int* idx = index_.data() + start_[k];
+    const int n = start_[k + 1] - start_[k];
+    const double* a = packed + offset_[k];
+    switch (n) {
+      case 1: x[idx[0]] = r[idx[0]] / a[0]; break;   // a single mass or inertia
+      case 2: solveBlock<2>(n, a, idx, r, x); break;
+      case 3: solveBlock<3>(n, a, idx, r, x); break;
+      case 4: solveBlock<4>(n, a, idx, r, x); break;
+      default: solveBlock<Eigen::Dynamic>(n, a, idx, r, x); break;
     }
-    Block A(n, n);
-    BlockVector b(n);
-    for (int i = 0; i < n; ++i) {
-      b[i] = r[idx[i]];
-      for (int j = 0; j < n; ++j) A(i, j) = M(idx[i], idx[j]);
-    }
-    const Eigen::LLT<Block> llt(A);
-    // a block that is not positive definite (bad inertia data): the pivoted LDLT of the dense
-    // solve before, whose non-finite or wild result the static equilibrium and the run guards report
-    const BlockVector xb = llt.info() == Eigen::Success ? BlockVector(llt.solve(b)) : BlockVector(A.ldlt().solve(b));
-    for (int i = 0; i < n; ++i) x[idx[i]] = xb[i];
   }
   return x;
+}
+
+MassBlocks::Vector MassBlocks::solve(const Matrix& M, const Vector& r) const {
+  Packed packed;
+  pack(M, packed.data());
+  return solve(packed.data(), r);
+}
+
+double MassBlocks::quadraticForm(const double* packed, const Vector& v) const {
+  double sum = 0.0;
+  for (int k = 0; k < numBlocks(); ++k) {
+    const int* idx = index_.data() + start_[k];
+    const int n = start_[k + 1] - start_[k];
+    const double* a = packed + offset_[k];
+    for (int i = 0; i < n; ++i) {
+      double row = 0.0;
+      for (int j = 0; j < n; ++j) row += a[i * n + j] * v[idx[j]];
+      sum += v[idx[i]] * row;
+    }
+  }
+  return sum;
 }
 
 }  // namespace railcar::closedform

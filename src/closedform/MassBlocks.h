@@ -5,9 +5,11 @@
 // M qdd = r splits into independent solves of at most 4 unknowns instead of one 27x27
 // factorization; the corrected variant's second-order terms couple the car body and the
 // bolsters into one 14x14 block and leave the rest as they are. The blocks are the connected
-// components of M's pattern (ClosedFormModel finds it once from the generated M). Each block is
-// symmetric positive definite for physical data (a kinetic energy), so each solve is a Cholesky
-// factorization.
+// components of M's pattern (the generator finds them from the symbolic M and writes M block by
+// block, "packed": each block's entries row-major, one block after the other, nothing outside
+// them). Each block is symmetric positive definite for physical data (a kinetic energy), so each
+// solve is a Cholesky factorization, of fixed size for blocks of up to 4 (no loops over a
+// run-time size, no allocation).
 #include <array>
 #include <vector>
 
@@ -27,20 +29,34 @@ class MassBlocks {
   MassBlocks();
   /// The connected components of `nonzero` (row-major kN x kN; symmetric).
   explicit MassBlocks(const std::array<bool, kN * kN>& nonzero);
+  /// A layout given as tables (the generated one, generated::Equations): block k holds the
+  /// coordinates coordinates[start[k] .. start[k + 1]).
+  MassBlocks(int num_blocks, const int* start, const int* coordinates);
 
   int numBlocks() const { return static_cast<int>(start_.size()) - 1; }
   /// The coordinates of block k, ascending.
   std::vector<int> block(int k) const;
 
-  /// x with M x = r, M symmetric with this pattern (entries outside the blocks are ignored):
-  /// Cholesky per block, the pivoted LDLT for a block that is not positive definite (bad data;
-  /// what the dense solve did), a division for a single coordinate (inf or NaN for a zero mass,
-  /// as before: the callers' finiteness checks report it).
+  /// M block by block (the generated massMatrix's layout): at most kN * kN values.
+  using Packed = std::array<double, kN * kN>;
+  /// The packed blocks of a dense M (entries outside the blocks are dropped), and back (zeros there).
+  void pack(const Matrix& M, double* packed) const;
+  Matrix unpack(const double* packed) const;
+
+  /// x with M x = r, M given packed: Cholesky per block, the pivoted LDLT for a block that is
+  /// not positive definite (bad data; what the dense solve did), a division for a single
+  /// coordinate (inf or NaN for a zero mass, as before: the callers' finiteness checks report it).
+  Vector solve(const double* packed, const Vector& r) const;
+  /// The same for a dense symmetric M with this pattern (entries outside the blocks are ignored).
   Vector solve(const Matrix& M, const Vector& r) const;
+  /// v^T M v, M packed (twice the kinetic energy for v = qd).
+  double quadraticForm(const double* packed, const Vector& v) const;
 
  private:
-  std::vector<int> index_;   // the coordinates of block k: index_[start_[k] .. start_[k + 1])
+  void setOffsets();
+  std::vector<int> index_;    // the coordinates of block k: index_[start_[k] .. start_[k + 1])
   std::vector<int> start_;
+  std::vector<int> offset_;   // where block k starts in the packed values
 };
 
 }  // namespace railcar::closedform

@@ -1,6 +1,7 @@
 // The block-structured mass-matrix solve of the closed form (closedform/MassBlocks.h): the
 // blocks are the bodies' coupled coordinates, and the block solve gives the dense solve's
-// accelerations to round-off at arbitrary configurations of both variants.
+// accelerations to round-off at arbitrary configurations of both variants; the generated layout
+// (M written block by block) is the connected components of M's pattern.
 #include "closedform/MassBlocks.h"
 
 #include <random>
@@ -40,6 +41,41 @@ TEST(MassBlocks, CorrectedVariantCouplesCarBodyAndBolsters) {
   ASSERT_EQ(b.numBlocks(), 10);
   EXPECT_EQ(b.block(0).size(), 14u);   // q1..q14
   EXPECT_EQ(b.block(3), (std::vector<int>{16, 17, 18}));
+}
+
+TEST(MassBlocks, GeneratedLayoutIsTheConnectedComponentsOfTheNumericPattern) {
+  // the generator's blocks (from the symbolic M) against the components of M's non-zeros at a
+  // generic configuration (distinct non-round values: no entry vanishes by coincidence)
+  for (ClosedFormVariant variant : {ClosedFormVariant::Paper, ClosedFormVariant::Corrected}) {
+    const ClosedFormModel m = makeModel(variant);
+    Eigen::VectorXd q(kN);
+    for (int i = 0; i < kN; ++i) q[i] = 0.0123 + 0.0071 * i;
+    const Eigen::Matrix<double, kN, kN> M = m.massMatrix(q);
+    std::array<bool, kN * kN> nonzero{};
+    for (int i = 0; i < kN; ++i)
+      for (int j = 0; j < kN; ++j) nonzero[i * kN + j] = M(i, j) != 0.0;
+    const MassBlocks found(nonzero);
+    ASSERT_EQ(found.numBlocks(), m.massBlocks().numBlocks());
+    for (int k = 0; k < found.numBlocks(); ++k) EXPECT_EQ(found.block(k), m.massBlocks().block(k));
+  }
+}
+
+TEST(MassBlocks, PackedSolveAndQuadraticFormMatchTheDenseOnes) {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> angle(-0.2, 0.2), rhs(-1e5, 1e5);
+  for (ClosedFormVariant variant : {ClosedFormVariant::Paper, ClosedFormVariant::Corrected}) {
+    const ClosedFormModel m = makeModel(variant);
+    Eigen::VectorXd q(kN);
+    for (int i = 0; i < kN; ++i) q[i] = angle(rng);
+    const MassBlocks::Matrix M = m.massMatrix(q);
+    MassBlocks::Packed packed;
+    m.massBlocks().pack(M, packed.data());
+    EXPECT_EQ(m.massBlocks().unpack(packed.data()), M);
+    MassBlocks::Vector v;
+    for (int i = 0; i < kN; ++i) v[i] = rhs(rng);
+    EXPECT_NEAR(m.massBlocks().quadraticForm(packed.data(), v), v.dot(M * v), 1e-12 * v.dot(M * v));
+    EXPECT_EQ(m.massBlocks().solve(packed.data(), v), m.massBlocks().solve(M, v));
+  }
 }
 
 TEST(MassBlocks, SolveMatchesDenseSolveAtRandomConfigurations) {

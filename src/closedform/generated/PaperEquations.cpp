@@ -176,6 +176,9 @@ void trigonometry(const double* q, Trigonometry& T) {
 
 namespace paper {
 
+const int kMassBlockStart[17] = {0, 4, 5, 6, 7, 10, 11, 14, 15, 16, 19, 20, 21, 24, 25, 26, 27};
+const int kMassBlockCoordinates[27] = {0, 3, 4, 5, 1, 2, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26};
+
 void massMatrix(const double* q, const Trigonometry& T, const PaperSymbols& p, double* M) {
   const double x1 = q[0]; (void)x1;
   const double y1 = q[1]; (void)y1;
@@ -267,7 +270,6 @@ void massMatrix(const double* q, const Trigonometry& T, const PaperSymbols& p, d
   const double XN = p.XN; (void)XN;
   const double XL = p.XL; (void)XL;
   const double hc = p.hc; (void)hc;
-  for (int i = 0; i < 729; ++i) M[i] = 0.0;
   const double t0 = c_psi1*r1;
   const double t1 = m2*t0;
   const double t2 = m3*t0;
@@ -308,58 +310,68 @@ void massMatrix(const double* q, const Trigonometry& T, const PaperSymbols& p, d
   const double t37 = pow(c_psi5, 2);
   const double t38 = Iz5*s_psi5;
   M[0] = m1 + m2 + m3;
-  M[3] = t3;
-  M[5] = t5;
-  M[28] = m1;
-  M[56] = m1;
-  M[81] = t3;
-  M[84] = Ix1*t6 + Iy1*t7 + m2*t9 + m3*t9;
-  M[85] = t11;
-  M[86] = t12;
-  M[111] = t11;
-  M[112] = Ix1*t7*t8 + Iy1*t6*t8 + Iz1*pow(s_psi1, 2);
-  M[113] = t13;
-  M[135] = t5;
-  M[138] = t12;
-  M[139] = t13;
-  M[140] = Iz1 + m2*t14 + m3*t14;
-  M[168] = m2;
-  M[196] = Ix2*t15 + Iy2*t16;
-  M[197] = t18;
-  M[223] = t18;
-  M[224] = Ix2*t16*t19 + Iy2*t15*t19 + Iz2*pow(s_psi2, 2);
-  M[225] = t20;
-  M[251] = t20;
-  M[252] = Iz2;
-  M[280] = m3;
-  M[308] = Ix3*t21 + Iy3*t22;
-  M[309] = t24;
-  M[335] = t24;
-  M[336] = Ix3*t22*t25 + Iy3*t21*t25 + Iz3*pow(s_psi3, 2);
-  M[337] = t26;
-  M[363] = t26;
-  M[364] = Iz3;
-  M[392] = m4;
-  M[420] = m4;
-  M[448] = Ix4*t27 + Iy4*t28;
-  M[449] = t30;
-  M[475] = t30;
-  M[476] = Ix4*t28*t31 + Iy4*t27*t31 + Iz4*pow(s_psi4, 2);
-  M[477] = t32;
-  M[503] = t32;
-  M[504] = Iz4;
-  M[532] = m5;
-  M[560] = m5;
-  M[588] = Ix5*t33 + Iy5*t34;
-  M[589] = t36;
-  M[615] = t36;
-  M[616] = Ix5*t34*t37 + Iy5*t33*t37 + Iz5*pow(s_psi5, 2);
-  M[617] = t38;
-  M[643] = t38;
-  M[644] = Iz5;
-  M[672] = m6;
-  M[700] = m6;
-  M[728] = m6;
+  M[1] = t3;
+  M[2] = 0.0;
+  M[3] = t5;
+  M[4] = t3;
+  M[5] = Ix1*t6 + Iy1*t7 + m2*t9 + m3*t9;
+  M[6] = t11;
+  M[7] = t12;
+  M[8] = 0.0;
+  M[9] = t11;
+  M[10] = Ix1*t7*t8 + Iy1*t6*t8 + Iz1*pow(s_psi1, 2);
+  M[11] = t13;
+  M[12] = t5;
+  M[13] = t12;
+  M[14] = t13;
+  M[15] = Iz1 + m2*t14 + m3*t14;
+  M[16] = m1;
+  M[17] = m1;
+  M[18] = m2;
+  M[19] = Ix2*t15 + Iy2*t16;
+  M[20] = t18;
+  M[21] = 0.0;
+  M[22] = t18;
+  M[23] = Ix2*t16*t19 + Iy2*t15*t19 + Iz2*pow(s_psi2, 2);
+  M[24] = t20;
+  M[25] = 0.0;
+  M[26] = t20;
+  M[27] = Iz2;
+  M[28] = m3;
+  M[29] = Ix3*t21 + Iy3*t22;
+  M[30] = t24;
+  M[31] = 0.0;
+  M[32] = t24;
+  M[33] = Ix3*t22*t25 + Iy3*t21*t25 + Iz3*pow(s_psi3, 2);
+  M[34] = t26;
+  M[35] = 0.0;
+  M[36] = t26;
+  M[37] = Iz3;
+  M[38] = m4;
+  M[39] = m4;
+  M[40] = Ix4*t27 + Iy4*t28;
+  M[41] = t30;
+  M[42] = 0.0;
+  M[43] = t30;
+  M[44] = Ix4*t28*t31 + Iy4*t27*t31 + Iz4*pow(s_psi4, 2);
+  M[45] = t32;
+  M[46] = 0.0;
+  M[47] = t32;
+  M[48] = Iz4;
+  M[49] = m5;
+  M[50] = m5;
+  M[51] = Ix5*t33 + Iy5*t34;
+  M[52] = t36;
+  M[53] = 0.0;
+  M[54] = t36;
+  M[55] = Ix5*t34*t37 + Iy5*t33*t37 + Iz5*pow(s_psi5, 2);
+  M[56] = t38;
+  M[57] = 0.0;
+  M[58] = t38;
+  M[59] = Iz5;
+  M[60] = m6;
+  M[61] = m6;
+  M[62] = m6;
 }
 
 void velocityTerms(const double* q, const double* qd, const Trigonometry& T, const PaperSymbols& p,
@@ -1601,7 +1613,8 @@ void carbodyPoints(const double* q, const double* qd, const double* qdd, const T
 
 }  // namespace paper
 
-const Equations kPaperEquations = {"paper", paper::massMatrix, paper::velocityTerms, paper::deflections,
+const Equations kPaperEquations = {"paper", 16, paper::kMassBlockStart, paper::kMassBlockCoordinates,
+                                  paper::massMatrix, paper::velocityTerms, paper::deflections,
                                   paper::deflectionRates, paper::elementForces, paper::carbodyPoints};
 
 }  // namespace railcar::closedform::generated

@@ -77,7 +77,14 @@ extern const char* const kPointNames[kNumPoints];
 /// One variant of the equations (the same elements and points in the same order).
 struct Equations {
   const char* variant;   // "paper" | "corrected"
-  /// M(q) = d2E/dqd2 (n x n).
+  /// The blocks of M (the connected components of its pattern; M is zero outside them):
+  /// block k holds the coordinates mass_block_coordinates[mass_block_start[k] ..
+  /// mass_block_start[k + 1]), ascending; blocks ordered by their first coordinate.
+  int num_mass_blocks;
+  const int* mass_block_start;         // num_mass_blocks + 1
+  const int* mass_block_coordinates;   // n
+  /// M(q) = d2E/dqd2, block by block: each block's n_k x n_k entries row-major, one block
+  /// after the other (sum n_k^2 <= n^2 values).
   void (*massMatrix)(const double* q, const Trigonometry& T, const PaperSymbols& p, double* M);
   /// c(q, qd) = (d/dq dE/dqd) qd - dE/dq, so that M qdd + c = Q.
   void (*velocityTerms)(const double* q, const double* qd, const Trigonometry& T, const PaperSymbols& p,
