@@ -117,12 +117,16 @@ ClosedFormModel::ClosedFormModel(const VehicleParameters& v, const Scenario& sce
 
 void ClosedFormModel::witnesses(double t, const Eigen::VectorXd& y, Eigen::VectorXd& w) {
   // the deflections alone (no forces, no solve): g(q, u(t))
+  w.resize(numWitnesses());
+  if (holdsEvaluationAt(t, y)) {   // the integrator's last stage, just evaluated
+    for (int i = 0; i < numWitnesses(); ++i) w[i] = last_.g[clearance_elements_[i]];
+    return;
+  }
   const auto u = packInputs(track_.at(t), false);
   std::array<double, kNE> g;
   generated::Trigonometry T;
   generated::trigonometry(y.data(), T);
   eq_->deflections(y.data(), u.data(), T, sym_, g.data());
-  w.resize(numWitnesses());
   for (int i = 0; i < numWitnesses(); ++i) w[i] = g[clearance_elements_[i]];
 }
 
@@ -135,6 +139,7 @@ Eigen::VectorXd ClosedFormModel::accelerationsAt(const Eigen::VectorXd& q, const
 
 void ClosedFormModel::setForceGroupEnabled(const std::string& name, bool enabled) {
   const ForceGroup group = parseForceGroup(name);   // throws for an unknown name
+  last_valid_ = false;   // the last evaluation had the elements as they were
   // element name prefixes of each group (sim/ForceGroups.h); springs and dampers of one
   // element can belong to different groups (the wedges damp the suspension's deflections)
   struct Part {
@@ -334,9 +339,19 @@ Eigen::VectorXd ClosedFormModel::stateAtRest(const Eigen::VectorXd& q) const {
   return y;
 }
 
+bool ClosedFormModel::holdsEvaluationAt(double t, const Eigen::VectorXd& y) const {
+  return last_valid_ && t == last_t_ && y.head<2 * kN>() == last_y_;
+}
+
 void ClosedFormModel::derivative(double t, const Eigen::VectorXd& y, Eigen::VectorXd& ydot) {
-  Evaluation ev;
-  evaluate(t, y.head(kN), y.segment(kN, kN), ev);
+  if (!holdsEvaluationAt(t, y)) {
+    last_valid_ = false;   // (until evaluate returns: it may throw)
+    evaluate(t, y.head(kN), y.segment(kN, kN), last_);
+    last_t_ = t;
+    last_y_ = y.head<2 * kN>();
+    last_valid_ = true;
+  }
+  const Evaluation& ev = last_;
   ydot.resize(stateSize());
   ydot.head(kN) = ev.qd;
   ydot.segment(kN, kN) = ev.qdd;
@@ -359,8 +374,10 @@ Eigen::VectorXd ClosedFormModel::staticEquilibrium(const RailInputs& inputs) {
 }
 
 void ClosedFormModel::channels(double t, const Eigen::VectorXd& y, std::vector<double>& out) {
-  Evaluation ev;
-  evaluate(t, y.head(kN), y.segment(kN, kN), ev);
+  // at a step's end the integrator has just evaluated the derivative there (first same as last)
+  const bool reuse = holdsEvaluationAt(t, y);
+  if (!reuse) evaluate(t, y.head(kN), y.segment(kN, kN), scratch_);
+  const Evaluation& ev = reuse ? last_ : scratch_;
   channels::ChannelInputs in;
   for (int i = 0; i < kN; ++i) in.q[i] = ev.q[i];
   for (int c = 0; c < channels::kChannelElements; ++c) {

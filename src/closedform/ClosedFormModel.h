@@ -137,6 +137,15 @@ class ClosedFormModel : public Engine {
   /// variant couples the car body and the bolsters), as the generator found it.
   MassBlocks mass_blocks_;
   mutable long evaluations_ = 0;
+  /// The last derivative() evaluation, at (last_t_, last_y_): the integrator asks for the
+  /// channels and the witnesses where it has just evaluated the derivative (a step's end, first
+  /// same as last), and gets them from it without a second evaluation.
+  bool holdsEvaluationAt(double t, const Eigen::VectorXd& y) const;
+  Evaluation last_;
+  Evaluation scratch_;   // channels() elsewhere (e.g. mid-step), leaving last_ as it is
+  double last_t_ = 0.0;
+  Eigen::Matrix<double, 2 * kN, 1> last_y_;
+  bool last_valid_ = false;
 };
 
 }  // namespace railcar::closedform
