@@ -267,7 +267,7 @@ Eigen::Matrix<double, kN, kN> ClosedFormModel::massMatrix(
 
 void ClosedFormModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
                                const Eigen::Ref<const Eigen::VectorXd>& qd, Evaluation& ev,
-                               const RailInputs* frozen) const {
+                               const RailInputs* frozen, bool kinetic_energy) const {
   ++evaluations_;
   ev.q = q.head<kN>();
   ev.qd = qd.head<kN>();
@@ -314,13 +314,13 @@ void ClosedFormModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>
   if (gravity_on_)
     for (int i = 0; i < kN; ++i) Qf[i] -= weight_on_coordinate_lb_[i];
 
-  MassBlocks::Packed M;   // block by block (closedform/MassBlocks.h)
+  MassBlocks::Packed& M = ev.mass;   // block by block (closedform/MassBlocks.h)
   eq_->massMatrix(ev.q.data(), T, sym_, M.data());
   Eigen::Matrix<double, kN, 1> c;
   eq_->velocityTerms(ev.q.data(), ev.qd.data(), T, sym_, c.data());
   ev.qdd = mass_blocks_.solve(M.data(), Qf - c);
 
-  ev.kinetic_energy_in_lb = 0.5 * mass_blocks_.quadraticForm(M.data(), ev.qd);
+  ev.kinetic_energy_in_lb = kinetic_energy ? 0.5 * mass_blocks_.quadraticForm(M.data(), ev.qd) : 0.0;
   ev.potential_energy_in_lb = V;
   ev.dissipated_power_in_lb_per_s = P_diss;
   ev.input_power_in_lb_per_s = P_in;
@@ -346,7 +346,7 @@ bool ClosedFormModel::holdsEvaluationAt(double t, const Eigen::VectorXd& y) cons
 void ClosedFormModel::derivative(double t, const Eigen::VectorXd& y, Eigen::VectorXd& ydot) {
   if (!holdsEvaluationAt(t, y)) {
     last_valid_ = false;   // (until evaluate returns: it may throw)
-    evaluate(t, y.head(kN), y.segment(kN, kN), last_);
+    evaluate(t, y.head(kN), y.segment(kN, kN), last_, nullptr, false);   // (its kinetic energy: channels())
     last_t_ = t;
     last_y_ = y.head<2 * kN>();
     last_valid_ = true;
@@ -376,7 +376,10 @@ Eigen::VectorXd ClosedFormModel::staticEquilibrium(const RailInputs& inputs) {
 void ClosedFormModel::channels(double t, const Eigen::VectorXd& y, std::vector<double>& out) {
   // at a step's end the integrator has just evaluated the derivative there (first same as last)
   const bool reuse = holdsEvaluationAt(t, y);
-  if (!reuse) evaluate(t, y.head(kN), y.segment(kN, kN), scratch_);
+  if (reuse)
+    last_.kinetic_energy_in_lb = 0.5 * mass_blocks_.quadraticForm(last_.mass.data(), last_.qd);
+  else
+    evaluate(t, y.head(kN), y.segment(kN, kN), scratch_);
   const Evaluation& ev = reuse ? last_ : scratch_;
   channels::ChannelInputs in;
   for (int i = 0; i < kN; ++i) in.q[i] = ev.q[i];

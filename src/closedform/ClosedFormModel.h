@@ -60,6 +60,7 @@ struct Evaluation {
   double dissipated_power_in_lb_per_s = 0.0;   // sum F_damper gdot >= 0
   double input_power_in_lb_per_s = 0.0;        // work rate of the rail and coupler inputs
   generated::Trigonometry trig;                // sines and cosines of the angles of q
+  MassBlocks::Packed mass;                     // M(q), block by block (closedform/MassBlocks.h)
 };
 
 struct ClosedFormOptions {
@@ -93,10 +94,11 @@ class ClosedFormModel : public Engine {
   std::vector<double> inputKinkTimes(double t_end) const override { return track_.kinkTimes(t_end); }
 
   /// Full evaluation at (t, q, qd) with the scenario's inputs at t, or, when
-  /// `frozen` is given, with those inputs held still (zero rates).
+  /// `frozen` is given, with those inputs held still (zero rates); without the kinetic energy
+  /// (left 0) when `kinetic_energy` is false (derivative(): only the channels need it).
   void evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
                 const Eigen::Ref<const Eigen::VectorXd>& qd, Evaluation& ev,
-                const RailInputs* frozen = nullptr) const;
+                const RailInputs* frozen = nullptr, bool kinetic_energy = true) const;
 
   /// Generalized forces Q(q, qd, t) (springs, dampers, gravity), without inertia.
   Eigen::Matrix<double, kN, 1> generalizedForces(const Evaluation& ev) const;

@@ -3,20 +3,33 @@
 #include <numeric>
 
 #include <Eigen/Cholesky>
+#include <Eigen/LU>   // fixed-size inverse
 
 
 namespace railcar::closedform {
 
 namespace {
 
-/// x = A^-1 b for one symmetric block of N coordinates (N fixed, or Eigen::Dynamic up to kN):
-/// Cholesky, or the pivoted LDLT for a block that is not positive definite.
+/// x = A^-1 b for one block of N = 2..4 coordinates: Eigen's unrolled fixed-size inverse
+/// (cofactors), cheaper than a factorization at this size; regular indefinite blocks (bad data)
+/// get their exact solution as from the pivoted LDLT, singular ones inf or NaN.
 template <int N>
-void solveBlock(int n, const double* packed, const int* idx, const MassBlocks::Vector& r,
-                MassBlocks::Vector& x) {
-  constexpr int kMax = N == Eigen::Dynamic ? MassBlocks::kN : N;
-  using Block = Eigen::Matrix<double, N, N, 0, kMax, kMax>;   // no heap
-  using BlockVector = Eigen::Matrix<double, N, 1, 0, kMax, 1>;
+void solveSmallBlock(const double* packed, const int* idx, const MassBlocks::Vector& r, MassBlocks::Vector& x) {
+  using Block = Eigen::Matrix<double, N, N>;
+  using BlockVector = Eigen::Matrix<double, N, 1>;
+  // the packed block is row-major; a symmetric block reads the same column-major
+  const Block Ainv = Eigen::Map<const Block>(packed).inverse();
+  BlockVector b;
+  for (int i = 0; i < N; ++i) b[i] = r[idx[i]];
+  const BlockVector xb = Ainv * b;
+  for (int i = 0; i < N; ++i) x[idx[i]] = xb[i];
+}
+
+/// x = A^-1 b for one larger symmetric block (the corrected variant's 14x14): Cholesky, or the
+/// pivoted LDLT for a block that is not positive definite.
+void solveBlock(int n, const double* packed, const int* idx, const MassBlocks::Vector& r, MassBlocks::Vector& x) {
+  using Block = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, MassBlocks::kN, MassBlocks::kN>;   // no heap
+  using BlockVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, MassBlocks::kN, 1>;
   // the packed block is row-major; a symmetric block reads the same column-major
   const Block A = Eigen::Map<const Block>(packed, n, n);
   BlockVector b(n);
@@ -106,10 +119,10 @@ MassBlocks::Vector MassBlocks::solve(const double* packed, const Vector& r) cons
     const double* a = packed + offset_[k];
     switch (n) {
       case 1: x[idx[0]] = r[idx[0]] / a[0]; break;   // a single mass or inertia
-      case 2: solveBlock<2>(n, a, idx, r, x); break;
-      case 3: solveBlock<3>(n, a, idx, r, x); break;
-      case 4: solveBlock<4>(n, a, idx, r, x); break;
-      default: solveBlock<Eigen::Dynamic>(n, a, idx, r, x); break;
+      case 2: solveSmallBlock<2>(a, idx, r, x); break;
+      case 3: solveSmallBlock<3>(a, idx, r, x); break;
+      case 4: solveSmallBlock<4>(a, idx, r, x); break;
+      default: solveBlock(n, a, idx, r, x); break;
     }
   }
   return x;

@@ -7,9 +7,9 @@
 // bolsters into one 14x14 block and leave the rest as they are. The blocks are the connected
 // components of M's pattern (the generator finds them from the symbolic M and writes M block by
 // block, "packed": each block's entries row-major, one block after the other, nothing outside
-// them). Each block is symmetric positive definite for physical data (a kinetic energy), so each
-// solve is a Cholesky factorization, of fixed size for blocks of up to 4 (no loops over a
-// run-time size, no allocation).
+// them). Blocks of up to 4 coordinates (all of the paper variant's) are solved with Eigen's
+// unrolled fixed-size inverse; a larger one is symmetric positive definite for physical data (a
+// kinetic energy) and solved by Cholesky. No allocation.
 #include <array>
 #include <vector>
 
@@ -43,9 +43,10 @@ class MassBlocks {
   void pack(const Matrix& M, double* packed) const;
   Matrix unpack(const double* packed) const;
 
-  /// x with M x = r, M given packed: Cholesky per block, the pivoted LDLT for a block that is
-  /// not positive definite (bad data; what the dense solve did), a division for a single
-  /// coordinate (inf or NaN for a zero mass, as before: the callers' finiteness checks report it).
+  /// x with M x = r, M given packed: a division for a single coordinate, the fixed-size inverse
+  /// for blocks of 2 to 4, Cholesky for a larger block or the pivoted LDLT if it is not positive
+  /// definite (bad data; what the dense solve did); inf or NaN for a singular block (a zero mass,
+  /// as before: the callers' finiteness checks report it).
   Vector solve(const double* packed, const Vector& r) const;
   /// The same for a dense symmetric M with this pattern (entries outside the blocks are ignored).
   Vector solve(const Matrix& M, const Vector& r) const;
