@@ -18,12 +18,18 @@ Structure of the model (see docs/model.md):
   * Every spring, clearance spring and damper of V and D acts on a scalar
     "deflection" g_e(q, u) that is linear in the sines of the angles, exactly as
     the paper writes it (its substitutions SAA, SCE, ...); the generator emits
-    g_e, its Jacobian dg_e/dq and its explicit input rate dg_e/du * udot. The C++
+    g_e, its rate gdot_e = dg_e/dq qd + dg_e/du udot, the explicit input rate
+    dg_e/du * udot, and the generalized forces -sum_e F_e dg_e/dq of given element
+    forces, all from the non-zeros of the Jacobian (never stored). The C++
     element laws (linear, clearance, viscous, Coulomb) act on g_e and gdot_e:
     V_e = 1/2 k_e g_e^2 (times delta_e for clearances),
     D_e = 1/2 c_e gdot_e^2, so Q_e = -(k_e delta_e g_e + c_e gdot_e) dg_e/dq.
-  * Body points for accelerations (T5000) are paper-style positions P(q) whose
-    Jacobian and convective term (dJ/dt) qd are emitted.
+  * Body points for accelerations (T5000) are paper-style positions P(q); their
+    acceleration J qdd + (dJ/dt) qd is emitted.
+  * Cost per evaluation (issue 16, docs/performance.md): every function reads the
+    sines and cosines of the 15 angles from one table (trigonometry(), once per
+    evaluation); M is written block by block (the connected components of its
+    pattern, emitted as tables for closedform/MassBlocks).
 
 Usage: derive_closedform.py            regenerate the files
        derive_closedform.py --check    exit 1 if the committed files are stale
@@ -572,78 +578,53 @@ def generate_cpp(M, c, elements, points, variant):
         str(sum(len(b) for b in blocks[:k])) for k in range(len(blocks) + 1))))
     out.append("const int kMassBlockCoordinates[%d] = {%s};" % (n, ", ".join(str(i) for b in blocks for i in b)))
     out.append("")
-    out.append("void massMatrix(const double* q, const Trigonometry& T, const PaperSymbols& p, double* M) {")
-    out.append(unpack())
-    out.append(unpack_trig())
-    out.append(unpack_params())
+    def function(signature, *parts):
+        """One generated function: its signature lines, then the locals and the body."""
+        out.extend(signature)
+        out.extend(parts)
+        out.extend(["}", ""])
+
+    u_locals = "\n".join("  const double %s = u[%d]; (void)%s;" % (nm, i, nm) for i, nm in enumerate(U_NAMES))
+    ud_locals = "\n".join("  const double d%s = ud[%d]; (void)d%s;" % (nm, i, nm) for i, nm in enumerate(U_NAMES))
+    qdd_locals = "\n".join("  const double dd%s = qdd[%d]; (void)dd%s;" % (n_, i, n_) for i, n_ in enumerate(Q_NAMES))
     assigns, offset = [], 0
     for b in blocks:
         assigns += [("M[%d]" % (offset + a * len(b) + c), M[i, j]) for a, i in enumerate(b) for c, j in enumerate(b)]
         offset += len(b) ** 2
-    out.append(emit_block(assigns, write_zeros=True))
-    out.append("}")
-    out.append("")
-    out.append("void velocityTerms(const double* q, const double* qd, const Trigonometry& T, const PaperSymbols& p,")
-    out.append("                   double* c) {")
-    out.append(unpack())
-    out.append(unpack_trig())
-    out.append(unpack_qd())
-    out.append(unpack_params())
-    out.append("  for (int i = 0; i < %d; ++i) c[i] = 0.0;" % n)
-    out.append(emit_block([("c[%d]" % i, c[i]) for i in range(n) if c[i] != 0]))
-    out.append("}")
-    out.append("")
+    function(["void massMatrix(const double* q, const Trigonometry& T, const PaperSymbols& p, double* M) {"],
+             unpack(), unpack_trig(), unpack_params(), emit_block(assigns, write_zeros=True))
+    function(["void velocityTerms(const double* q, const double* qd, const Trigonometry& T, const PaperSymbols& p,",
+              "                   double* c) {"],
+             unpack(), unpack_trig(), unpack_qd(), unpack_params(),
+             "  for (int i = 0; i < %d; ++i) c[i] = 0.0;" % n,
+             emit_block([("c[%d]" % i, c[i]) for i in range(n) if c[i] != 0]))
     # The element Jacobians J = dg/dq are sparse (a few coordinates per element): they are never
     # stored; the generated code forms gdot = J qd + dg/du ud and Q = -J^T F from their non-zeros.
-    out.append("void deflections(const double* q, const double* u, const Trigonometry& T, const PaperSymbols& p,")
-    out.append("                 double* g) {")
-    out.append(unpack())
-    out.append(unpack_trig())
-    out.append(unpack_params())
-    out.append("\n".join("  const double %s = u[%d]; (void)%s;" % (nm, i, nm) for i, nm in enumerate(U_NAMES)))
-    out.append(emit_block([("g[%d]" % k, el[2]) for k, el in enumerate(elements)], write_zeros=True))
-    out.append("}")
-    out.append("")
-    out.append("void deflectionRates(const double* q, const double* qd, const double* ud, const Trigonometry& T,")
-    out.append("                     const PaperSymbols& p, double* gdot, double* g_input_rate) {")
-    out.append(unpack())
-    out.append(unpack_trig())
-    out.append(unpack_qd())
-    out.append(unpack_params())
-    out.append("\n".join("  const double d%s = ud[%d]; (void)d%s;" % (nm, i, nm) for i, nm in enumerate(U_NAMES)))
+    function(["void deflections(const double* q, const double* u, const Trigonometry& T, const PaperSymbols& p,",
+              "                 double* g) {"],
+             unpack(), unpack_trig(), unpack_params(), u_locals,
+             emit_block([("g[%d]" % k, el[2]) for k, el in enumerate(elements)], write_zeros=True))
     assigns = []
     for k, (name, sym, g, J, gt, term) in enumerate(elements):
         assigns.append(("gdot[%d]" % k, sp.Add(*[J[j] * qd[j] for j in range(n) if J[j] != 0]) + gt))
         assigns.append(("g_input_rate[%d]" % k, gt))
-    out.append(emit_block(assigns, write_zeros=True))
-    out.append("}")
-    out.append("")
-    out.append("void elementForces(const double* q, const Trigonometry& T, const PaperSymbols& p, const double* F,")
-    out.append("                   double* Q) {")
-    out.append(unpack())
-    out.append(unpack_trig())
-    out.append(unpack_params())
-    out.append("\n".join("  const double F%d = F[%d];" % (k, k) for k in range(ne)))
+    function(["void deflectionRates(const double* q, const double* qd, const double* ud, const Trigonometry& T,",
+              "                     const PaperSymbols& p, double* gdot, double* g_input_rate) {"],
+             unpack(), unpack_trig(), unpack_qd(), unpack_params(), ud_locals, emit_block(assigns, write_zeros=True))
     Fs = sp.symbols("F0:%d" % ne, real=True)
     assigns = [("Q[%d]" % j, -sp.Add(*[el[3][j] * Fs[k] for k, el in enumerate(elements) if el[3][j] != 0]))
                for j in range(n)]
-    out.append(emit_block(assigns, write_zeros=True))
-    out.append("}")
-    out.append("")
-    out.append("void carbodyPoints(const double* q, const double* qd, const double* qdd, const Trigonometry& T,")
-    out.append("                   const PaperSymbols& p, double* position, double* acceleration) {")
-    out.append(unpack())
-    out.append(unpack_trig())
-    out.append(unpack_qd())
-    out.append("\n".join("  const double dd%s = qdd[%d]; (void)dd%s;" % (n_, i, n_) for i, n_ in enumerate(Q_NAMES)))
-    out.append(unpack_params())
+    function(["void elementForces(const double* q, const Trigonometry& T, const PaperSymbols& p, const double* F,",
+              "                   double* Q) {"],
+             unpack(), unpack_trig(), unpack_params(), "\n".join("  const double F%d = F[%d];" % (k, k) for k in range(ne)),
+             emit_block(assigns, write_zeros=True))
     assigns = []
     for k, (name, pos, J, conv) in enumerate(points):
         assigns.append(("position[%d]" % k, pos))
         assigns.append(("acceleration[%d]" % k, sp.Add(*[J[j] * QDD[j] for j in range(n) if J[j] != 0]) + conv))
-    out.append(emit_block(assigns, write_zeros=True))
-    out.append("}")
-    out.append("")
+    function(["void carbodyPoints(const double* q, const double* qd, const double* qdd, const Trigonometry& T,",
+              "                   const PaperSymbols& p, double* position, double* acceleration) {"],
+             unpack(), unpack_trig(), unpack_qd(), qdd_locals, unpack_params(), emit_block(assigns, write_zeros=True))
     out.append("}  // namespace %s" % variant)
     out.append("")
     out.append("const Equations k%sEquations = {\"%s\", %d, %s::kMassBlockStart, %s::kMassBlockCoordinates,"
