@@ -18,12 +18,18 @@ Structure of the model (see docs/model.md):
   * Every spring, clearance spring and damper of V and D acts on a scalar
     "deflection" g_e(q, u) that is linear in the sines of the angles, exactly as
     the paper writes it (its substitutions SAA, SCE, ...); the generator emits
-    g_e, its Jacobian dg_e/dq and its explicit input rate dg_e/du * udot. The C++
+    g_e, its rate gdot_e = dg_e/dq qd + dg_e/du udot, the explicit input rate
+    dg_e/du * udot, and the generalized forces -sum_e F_e dg_e/dq of given element
+    forces, all from the non-zeros of the Jacobian (never stored). The C++
     element laws (linear, clearance, viscous, Coulomb) act on g_e and gdot_e:
     V_e = 1/2 k_e g_e^2 (times delta_e for clearances),
     D_e = 1/2 c_e gdot_e^2, so Q_e = -(k_e delta_e g_e + c_e gdot_e) dg_e/dq.
-  * Body points for accelerations (T5000) are paper-style positions P(q) whose
-    Jacobian and convective term (dJ/dt) qd are emitted.
+  * Body points for accelerations (T5000) are paper-style positions P(q); their
+    acceleration J qdd + (dJ/dt) qd is emitted.
+  * Cost per evaluation (issue 16, docs/performance.md): every function reads the
+    sines and cosines of the 15 angles from one table (trigonometry(), once per
+    evaluation); M is written block by block (the connected components of its
+    pattern, emitted as tables for closedform/MassBlocks).
 
 Usage: derive_closedform.py            regenerate the files
        derive_closedform.py --check    exit 1 if the committed files are stale
@@ -50,6 +56,7 @@ q = sp.symbols(Q_NAMES, real=True)
 qd = sp.symbols(["d" + n for n in Q_NAMES], real=True)
 Q = dict(zip(Q_NAMES, q))
 QD = dict(zip(Q_NAMES, qd))
+QDD = sp.symbols(["dd" + n for n in Q_NAMES], real=True)   # accelerations (carbodyPoints)
 
 # Inputs u: rail vertical V1..V8, rail lateral R9..R16 (App. C-5), coupler ys (App. A q2).
 U_NAMES = ["V%d" % i for i in range(1, 9)] + ["R%d" % i for i in range(9, 17)] + ["ys"]
@@ -232,6 +239,22 @@ POINTS = [
 ANGLES = [psi1, phi1, alpha1, psi2, phi2, alpha2, psi3, phi3, alpha3,
           psi4, phi4, alpha4, psi5, phi5, alpha5]
 eps = sp.Symbol("eps", real=True)
+
+# The generated functions read the sines and cosines of the angles from one table filled once
+# per evaluation (generated::trigonometry), not each from its own std::sin/std::cos calls.
+ANGLE_NAMES = [str(a) for a in ANGLES]
+TRIG = {}
+for a in ANGLES:
+    TRIG[S(a)] = sp.Symbol("s_" + str(a), real=True)
+    TRIG[C(a)] = sp.Symbol("c_" + str(a), real=True)
+
+
+def tabulated(expr):
+    """expr with sin(angle), cos(angle) replaced by the trigonometry table's entries."""
+    out = sp.sympify(expr).xreplace(TRIG)
+    left = out.atoms(sp.sin, sp.cos)
+    assert not left, "trigonometric terms outside the table: %s" % left
+    return out
 
 
 def T2(expr):
@@ -448,14 +471,15 @@ def cxx(expr):
     return sp.ccode(expr, standard="C99").replace("sin(", "std::sin(").replace("cos(", "std::cos(")
 
 
-def emit_block(assignments, indent="  "):
-    """assignments: list of (lhs, expr). Common subexpressions become locals."""
-    exprs = [a[1] for a in assignments]
+def emit_block(assignments, indent="  ", write_zeros=False):
+    """assignments: list of (lhs, expr). Common subexpressions become locals; lhs with a zero
+    expression are left alone unless write_zeros."""
+    exprs = [tabulated(a[1]) for a in assignments]
     repl, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("t"), optimizations=None)
     lines = [indent + "const double %s = %s;" % (s, cxx(v)) for s, v in repl]
     for (lhs, _), r in zip(assignments, reduced):
-        if r != 0:
-            lines.append(indent + "%s = %s;" % (lhs, cxx(r)))
+        if r != 0 or write_zeros:
+            lines.append(indent + "%s = %s;" % (lhs, cxx(r) if r != 0 else "0.0"))
     return "\n".join(lines)
 
 
@@ -470,8 +494,34 @@ def unpack_qd(indent="  "):
     return "\n".join(indent + "const double d%s = qd[%d]; (void)d%s;" % (n_, i, n_) for i, n_ in enumerate(Q_NAMES))
 
 
+def unpack_trig(indent="  "):
+    return "\n".join(indent + "const double s_%s = T.s[%d], c_%s = T.c[%d]; (void)s_%s; (void)c_%s;"
+                     % (a, i, a, i, a, a) for i, a in enumerate(ANGLE_NAMES))
+
+
 def unpack_params(indent="  "):
     return "\n".join(indent + "const double %s = p.%s; (void)%s;" % (n_, n_, n_) for n_ in P_NAMES)
+
+
+def mass_blocks(M):
+    """The connected components of M's pattern, each ascending, ordered by their first
+    coordinate: the blocks massMatrix writes and MassBlocks solves."""
+    n = M.shape[0]
+    component = list(range(n))
+
+    def root(i):
+        while component[i] != i:
+            i = component[i]
+        return i
+
+    for i in range(n):
+        for j in range(n):
+            if M[i, j] != 0 or M[j, i] != 0:
+                component[root(j)] = root(i)
+    blocks = {}
+    for i in range(n):
+        blocks.setdefault(root(i), []).append(i)
+    return sorted(blocks.values())
 
 
 def generate_cpp(M, c, elements, points, variant):
@@ -508,67 +558,81 @@ def generate_cpp(M, c, elements, points, variant):
             out.append('    "%s",' % name)
         out.append("};")
         out.append("")
+    # mass matrix
+    if variant == "paper":
+        out.append("void trigonometry(const double* q, Trigonometry& T) {")
+        # the angles as locals first: a store to T could alias q, and the compiler pairs the
+        # sin and cos of one local into one sincos call
+        for i, a in enumerate(ANGLE_NAMES):
+            out.append("  const double %s = q[%d];" % (a, Q_NAMES.index(a)))
+        for i, a in enumerate(ANGLE_NAMES):
+            out.append("  T.s[%d] = std::sin(%s);" % (i, a))
+            out.append("  T.c[%d] = std::cos(%s);" % (i, a))
+        out.append("}")
+        out.append("")
     out.append("namespace %s {" % variant)
     out.append("")
-    # mass matrix
-    out.append("void massMatrix(const double* q, const PaperSymbols& p, double* M) {")
-    out.append(unpack())
-    out.append(unpack_params())
-    out.append("  for (int i = 0; i < %d; ++i) M[i] = 0.0;" % (n * n))
-    assigns = [("M[%d]" % (i * n + j), M[i, j]) for i in range(n) for j in range(n) if M[i, j] != 0]
-    out.append(emit_block(assigns))
-    out.append("}")
+    # mass matrix, block by block (the connected components of its pattern), each block dense
+    blocks = mass_blocks(M)
+    out.append("const int kMassBlockStart[%d] = {%s};" % (len(blocks) + 1, ", ".join(
+        str(sum(len(b) for b in blocks[:k])) for k in range(len(blocks) + 1))))
+    out.append("const int kMassBlockCoordinates[%d] = {%s};" % (n, ", ".join(str(i) for b in blocks for i in b)))
     out.append("")
-    out.append("void velocityTerms(const double* q, const double* qd, const PaperSymbols& p, double* c) {")
-    out.append(unpack())
-    out.append(unpack_qd())
-    out.append(unpack_params())
-    out.append("  for (int i = 0; i < %d; ++i) c[i] = 0.0;" % n)
-    out.append(emit_block([("c[%d]" % i, c[i]) for i in range(n) if c[i] != 0]))
-    out.append("}")
-    out.append("")
-    out.append("void deflections(const double* q, const double* u, const double* ud, const PaperSymbols& p,")
-    out.append("                 double* g, double* J, double* g_input_rate) {")
-    out.append(unpack())
-    out.append(unpack_params())
-    out.append("\n".join("  const double %s = u[%d]; (void)%s;" % (nm, i, nm) for i, nm in enumerate(U_NAMES)))
-    out.append("\n".join("  const double d%s = ud[%d]; (void)d%s;" % (nm, i, nm) for i, nm in enumerate(U_NAMES)))
-    out.append("  for (int i = 0; i < %d; ++i) J[i] = 0.0;" % (ne * n))
+    def function(signature, *parts):
+        """One generated function: its signature lines, then the locals and the body."""
+        out.extend(signature)
+        out.extend(parts)
+        out.extend(["}", ""])
+
+    u_locals = "\n".join("  const double %s = u[%d]; (void)%s;" % (nm, i, nm) for i, nm in enumerate(U_NAMES))
+    ud_locals = "\n".join("  const double d%s = ud[%d]; (void)d%s;" % (nm, i, nm) for i, nm in enumerate(U_NAMES))
+    qdd_locals = "\n".join("  const double dd%s = qdd[%d]; (void)dd%s;" % (n_, i, n_) for i, n_ in enumerate(Q_NAMES))
+    assigns, offset = [], 0
+    for b in blocks:
+        assigns += [("M[%d]" % (offset + a * len(b) + c), M[i, j]) for a, i in enumerate(b) for c, j in enumerate(b)]
+        offset += len(b) ** 2
+    function(["void massMatrix(const double* q, const Trigonometry& T, const PaperSymbols& p, double* M) {"],
+             unpack(), unpack_trig(), unpack_params(), emit_block(assigns, write_zeros=True))
+    function(["void velocityTerms(const double* q, const double* qd, const Trigonometry& T, const PaperSymbols& p,",
+              "                   double* c) {"],
+             unpack(), unpack_trig(), unpack_qd(), unpack_params(),
+             "  for (int i = 0; i < %d; ++i) c[i] = 0.0;" % n,
+             emit_block([("c[%d]" % i, c[i]) for i in range(n) if c[i] != 0]))
+    # The element Jacobians J = dg/dq are sparse (a few coordinates per element): they are never
+    # stored; the generated code forms gdot = J qd + dg/du ud and Q = -J^T F from their non-zeros.
+    function(["void deflections(const double* q, const double* u, const Trigonometry& T, const PaperSymbols& p,",
+              "                 double* g) {"],
+             unpack(), unpack_trig(), unpack_params(), u_locals,
+             emit_block([("g[%d]" % k, el[2]) for k, el in enumerate(elements)], write_zeros=True))
     assigns = []
     for k, (name, sym, g, J, gt, term) in enumerate(elements):
-        assigns.append(("g[%d]" % k, g))
-        for j in range(n):
-            if J[j] != 0:
-                assigns.append(("J[%d]" % (k * n + j), J[j]))
+        assigns.append(("gdot[%d]" % k, sp.Add(*[J[j] * qd[j] for j in range(n) if J[j] != 0]) + gt))
         assigns.append(("g_input_rate[%d]" % k, gt))
-    # g_input_rate must be written even when zero
-    lines = emit_block(assigns)
-    out.append("  for (int i = 0; i < %d; ++i) g_input_rate[i] = 0.0;" % ne)
-    out.append(lines)
-    out.append("}")
-    out.append("")
-    out.append("void carbodyPoints(const double* q, const double* qd, const PaperSymbols& p,")
-    out.append("                   double* position, double* J, double* convective) {")
-    out.append(unpack())
-    out.append(unpack_qd())
-    out.append(unpack_params())
-    out.append("  for (int i = 0; i < %d; ++i) J[i] = 0.0;" % (len(points) * n))
+    function(["void deflectionRates(const double* q, const double* qd, const double* ud, const Trigonometry& T,",
+              "                     const PaperSymbols& p, double* gdot, double* g_input_rate) {"],
+             unpack(), unpack_trig(), unpack_qd(), unpack_params(), ud_locals, emit_block(assigns, write_zeros=True))
+    Fs = sp.symbols("F0:%d" % ne, real=True)
+    assigns = [("Q[%d]" % j, -sp.Add(*[el[3][j] * Fs[k] for k, el in enumerate(elements) if el[3][j] != 0]))
+               for j in range(n)]
+    function(["void elementForces(const double* q, const Trigonometry& T, const PaperSymbols& p, const double* F,",
+              "                   double* Q) {"],
+             unpack(), unpack_trig(), unpack_params(), "\n".join("  const double F%d = F[%d];" % (k, k) for k in range(ne)),
+             emit_block(assigns, write_zeros=True))
     assigns = []
     for k, (name, pos, J, conv) in enumerate(points):
         assigns.append(("position[%d]" % k, pos))
-        for j in range(n):
-            if J[j] != 0:
-                assigns.append(("J[%d]" % (k * n + j), J[j]))
-        assigns.append(("convective[%d]" % k, conv))
-    out.append("  for (int i = 0; i < %d; ++i) convective[i] = 0.0;" % len(points))
-    out.append(emit_block(assigns))
-    out.append("}")
-    out.append("")
+        assigns.append(("acceleration[%d]" % k, sp.Add(*[J[j] * QDD[j] for j in range(n) if J[j] != 0]) + conv))
+    function(["void carbodyPoints(const double* q, const double* qd, const double* qdd, const Trigonometry& T,",
+              "                   const PaperSymbols& p, double* position, double* acceleration) {"],
+             unpack(), unpack_trig(), unpack_qd(), qdd_locals, unpack_params(), emit_block(assigns, write_zeros=True))
     out.append("}  // namespace %s" % variant)
     out.append("")
-    out.append("const Equations k%sEquations = {\"%s\", %s::massMatrix, %s::velocityTerms, %s::deflections,"
-               % (variant.capitalize(), variant, variant, variant, variant))
-    out.append("                                  %s::carbodyPoints};" % variant)
+    out.append("const Equations k%sEquations = {\"%s\", %d, %s::kMassBlockStart, %s::kMassBlockCoordinates,"
+               % (variant.capitalize(), variant, len(blocks), variant, variant))
+    out.append("                                  %s::massMatrix, %s::velocityTerms, %s::deflections,"
+               % (variant, variant, variant))
+    out.append("                                  %s::deflectionRates, %s::elementForces, %s::carbodyPoints};"
+               % (variant, variant, variant))
     out.append("")
     out.append("}  // namespace railcar::closedform::generated")
     return "\n".join(out) + "\n"
@@ -595,6 +659,15 @@ def generate_header(elements, points):
     lines += [
         "};",
         "",
+        "/// The sines and cosines of the %d rotation angles (%s), in that order: computed once" % (len(ANGLE_NAMES), ", ".join(ANGLE_NAMES[:3]) + ", ..."),
+        "/// per evaluation by trigonometry() and read by every function below.",
+        "inline constexpr int kNumAngles = %d;" % len(ANGLE_NAMES),
+        "struct Trigonometry {",
+        "  double s[kNumAngles];",
+        "  double c[kNumAngles];",
+        "};",
+        "void trigonometry(const double* q, Trigonometry& T);",
+        "",
         "/// Element names (in the order of g, J) and the paper's symbol for each.",
         "extern const char* const kElementNames[kNumElements];",
         "extern const char* const kElementPaperSymbols[kNumElements];",
@@ -603,17 +676,32 @@ def generate_header(elements, points):
         "/// One variant of the equations (the same elements and points in the same order).",
         "struct Equations {",
         "  const char* variant;   // \"paper\" | \"corrected\"",
-        "  /// M(q) = d2E/dqd2 (n x n).",
-        "  void (*massMatrix)(const double* q, const PaperSymbols& p, double* M);",
+        "  /// The blocks of M (the connected components of its pattern; M is zero outside them):",
+        "  /// block k holds the coordinates mass_block_coordinates[mass_block_start[k] ..",
+        "  /// mass_block_start[k + 1]), ascending; blocks ordered by their first coordinate.",
+        "  int num_mass_blocks;",
+        "  const int* mass_block_start;         // num_mass_blocks + 1",
+        "  const int* mass_block_coordinates;   // n",
+        "  /// M(q) = d2E/dqd2, block by block: each block's n_k x n_k entries row-major, one block",
+        "  /// after the other (sum n_k^2 <= n^2 values).",
+        "  void (*massMatrix)(const double* q, const Trigonometry& T, const PaperSymbols& p, double* M);",
         "  /// c(q, qd) = (d/dq dE/dqd) qd - dE/dq, so that M qdd + c = Q.",
-        "  void (*velocityTerms)(const double* q, const double* qd, const PaperSymbols& p, double* c);",
-        "  /// Deflection g_e(q, u) of every element, its Jacobian dg_e/dq (kNumElements x n)",
-        "  /// and its explicit rate from the inputs, dg_e/du * ud.",
-        "  void (*deflections)(const double* q, const double* u, const double* ud, const PaperSymbols& p,",
-        "                      double* g, double* J, double* g_input_rate);",
-        "  /// Car-body points (T5000): position, Jacobian (kNumPoints x n) and (dJ/dt) qd.",
-        "  void (*carbodyPoints)(const double* q, const double* qd, const PaperSymbols& p,",
-        "                        double* position, double* J, double* convective);",
+        "  void (*velocityTerms)(const double* q, const double* qd, const Trigonometry& T, const PaperSymbols& p,",
+        "                        double* c);",
+        "  /// Deflection g_e(q, u) of every element (kNumElements).",
+        "  void (*deflections)(const double* q, const double* u, const Trigonometry& T, const PaperSymbols& p,",
+        "                      double* g);",
+        "  /// Its rate gdot_e = dg_e/dq qd + dg_e/du ud, and the explicit rate from the inputs alone,",
+        "  /// g_input_rate_e = dg_e/du ud (the Jacobian's non-zeros only; J is never stored).",
+        "  void (*deflectionRates)(const double* q, const double* qd, const double* ud, const Trigonometry& T,",
+        "                          const PaperSymbols& p, double* gdot, double* g_input_rate);",
+        "  /// The generalized forces of element forces F_e acting along their deflections:",
+        "  /// Q = -sum_e F_e dg_e/dq (n).",
+        "  void (*elementForces)(const double* q, const Trigonometry& T, const PaperSymbols& p, const double* F,",
+        "                        double* Q);",
+        "  /// Car-body points (T5000): position and acceleration J qdd + (dJ/dt) qd.",
+        "  void (*carbodyPoints)(const double* q, const double* qd, const double* qdd, const Trigonometry& T,",
+        "                        const PaperSymbols& p, double* position, double* acceleration);",
         "};",
         "",
         "/// The paper's energies (App. A), PaperEquations.cpp.",

@@ -110,20 +110,23 @@ ClosedFormModel::ClosedFormModel(const VehicleParameters& v, const Scenario& sce
   damper_on_.fill(true);
   for (int c = 0; c < channels::kChannelElements; ++c)
     channel_elements_[c] = elementIndex(channels::channelElementNames()[c]);
-  mass_blocks_ = findMassBlocks();
+  mass_blocks_ = MassBlocks(eq_->num_mass_blocks, eq_->mass_block_start, eq_->mass_block_coordinates);
   for (int k = 0; k < kNE; ++k)
     if (elements_[k].law == ElementLaw::Clearance) clearance_elements_.push_back(k);
 }
 
 void ClosedFormModel::witnesses(double t, const Eigen::VectorXd& y, Eigen::VectorXd& w) {
   // the deflections alone (no forces, no solve): g(q, u(t))
-  const RailInputs inputs = track_.at(t);
-  const auto u = packInputs(inputs, false);
-  const auto ud = packInputs(inputs, true);
-  static thread_local Eigen::Matrix<double, kNE, kN, Eigen::RowMajor> J;
-  std::array<double, kNE> g{}, g_rate{};
-  eq_->deflections(y.data(), u.data(), ud.data(), sym_, g.data(), J.data(), g_rate.data());
   w.resize(numWitnesses());
+  if (holdsEvaluationAt(t, y)) {   // the integrator's last stage, just evaluated
+    for (int i = 0; i < numWitnesses(); ++i) w[i] = last_.g[clearance_elements_[i]];
+    return;
+  }
+  const auto u = packInputs(track_.at(t), false);
+  std::array<double, kNE> g;
+  generated::Trigonometry T;
+  generated::trigonometry(y.data(), T);
+  eq_->deflections(y.data(), u.data(), T, sym_, g.data());
   for (int i = 0; i < numWitnesses(); ++i) w[i] = g[clearance_elements_[i]];
 }
 
@@ -136,6 +139,7 @@ Eigen::VectorXd ClosedFormModel::accelerationsAt(const Eigen::VectorXd& q, const
 
 void ClosedFormModel::setForceGroupEnabled(const std::string& name, bool enabled) {
   const ForceGroup group = parseForceGroup(name);   // throws for an unknown name
+  last_valid_ = false;   // the last evaluation had the elements as they were
   // element name prefixes of each group (sim/ForceGroups.h); springs and dampers of one
   // element can belong to different groups (the wedges damp the suspension's deflections)
   struct Part {
@@ -254,14 +258,16 @@ int ClosedFormModel::elementIndex(const std::string& name) const {
 
 Eigen::Matrix<double, kN, kN> ClosedFormModel::massMatrix(
     const Eigen::Ref<const Eigen::VectorXd>& q) const {
-  Eigen::Matrix<double, kN, kN, Eigen::RowMajor> M;
-  eq_->massMatrix(q.data(), sym_, M.data());
-  return M;
+  MassBlocks::Packed M;
+  generated::Trigonometry T;
+  generated::trigonometry(q.data(), T);
+  eq_->massMatrix(q.data(), T, sym_, M.data());
+  return mass_blocks_.unpack(M.data());
 }
 
 void ClosedFormModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
                                const Eigen::Ref<const Eigen::VectorXd>& qd, Evaluation& ev,
-                               const RailInputs* frozen) const {
+                               const RailInputs* frozen, bool kinetic_energy) const {
   ++evaluations_;
   ev.q = q.head<kN>();
   ev.qd = qd.head<kN>();
@@ -270,17 +276,16 @@ void ClosedFormModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>
   auto ud = packInputs(ev.inputs, true);
   if (frozen) ud.fill(0.0);
 
-  static thread_local Eigen::Matrix<double, kNE, kN, Eigen::RowMajor> J;
-  eq_->deflections(ev.q.data(), u.data(), ud.data(), sym_, ev.g.data(), J.data(),
-                         ev.g_input_rate.data());
-  const Eigen::Matrix<double, kNE, 1> Jqd = J * ev.qd;
+  generated::Trigonometry& T = ev.trig;   // every sine and cosine of this evaluation, once
+  generated::trigonometry(ev.q.data(), T);
+  eq_->deflections(ev.q.data(), u.data(), T, sym_, ev.g.data());
+  eq_->deflectionRates(ev.q.data(), ev.qd.data(), ud.data(), T, sym_, ev.gdot.data(), ev.g_input_rate.data());
 
   Eigen::Matrix<double, kNE, 1> F;  // total force of each element along its deflection
   double V = 0.0, P_diss = 0.0, P_in = 0.0;
   for (int k = 0; k < kNE; ++k) {
     const Element& e = elements_[k];
     const double gk = ev.g[k];
-    ev.gdot[k] = Jqd[k] + ev.g_input_rate[k];
     ev.engaged[k] = e.law == ElementLaw::Spring || gk < 0.0;
     const double fs = ev.engaged[k] && spring_on_[k] ? e.stiffness_lb_per_in * gk : 0.0;
     if (ev.engaged[k]) V += 0.5 * e.stiffness_lb_per_in * gk * gk;
@@ -304,43 +309,28 @@ void ClosedFormModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>
   }
   for (int i = 0; i < kN; ++i) V += weight_on_coordinate_lb_[i] * ev.q[i];
 
-  Eigen::Matrix<double, kN, 1> Qf = -(J.transpose() * F);
+  Eigen::Matrix<double, kN, 1> Qf;   // -J^T F
+  eq_->elementForces(ev.q.data(), T, sym_, F.data(), Qf.data());
   if (gravity_on_)
     for (int i = 0; i < kN; ++i) Qf[i] -= weight_on_coordinate_lb_[i];
 
-  Eigen::Matrix<double, kN, kN, Eigen::RowMajor> M;
-  eq_->massMatrix(ev.q.data(), sym_, M.data());
+  MassBlocks::Packed& M = ev.mass;   // block by block (closedform/MassBlocks.h)
+  eq_->massMatrix(ev.q.data(), T, sym_, M.data());
   Eigen::Matrix<double, kN, 1> c;
-  eq_->velocityTerms(ev.q.data(), ev.qd.data(), sym_, c.data());
-  ev.qdd = mass_blocks_.solve(M, Qf - c);
+  eq_->velocityTerms(ev.q.data(), ev.qd.data(), T, sym_, c.data());
+  ev.qdd = mass_blocks_.solve(M.data(), Qf - c);
 
-  ev.kinetic_energy_in_lb = 0.5 * ev.qd.dot(M * ev.qd);
+  ev.kinetic_energy_in_lb = kinetic_energy ? 0.5 * mass_blocks_.quadraticForm(M.data(), ev.qd) : 0.0;
   ev.potential_energy_in_lb = V;
   ev.dissipated_power_in_lb_per_s = P_diss;
   ev.input_power_in_lb_per_s = P_in;
 }
 
-MassBlocks ClosedFormModel::findMassBlocks() const {
-  // The pattern of M from the generated function at a generic configuration (every angle and
-  // offset a distinct non-round value, so that no structurally non-zero entry vanishes by
-  // coincidence); the blocks are the connected components of that pattern.
-  Eigen::Matrix<double, kN, 1> q;
-  for (int i = 0; i < kN; ++i) q[i] = 0.0123 + 0.0071 * i;
-  Eigen::Matrix<double, kN, kN, Eigen::RowMajor> M;
-  eq_->massMatrix(q.data(), sym_, M.data());
-  std::array<bool, kN * kN> nonzero{};
-  for (int i = 0; i < kN; ++i)
-    for (int j = 0; j < kN; ++j) nonzero[i * kN + j] = M(i, j) != 0.0 || M(j, i) != 0.0;
-  return MassBlocks(nonzero);
-}
-
 Eigen::Matrix<double, kN, 1> ClosedFormModel::generalizedForces(const Evaluation& ev) const {
   // Q = M qdd + c; recomputed from the evaluation's accelerations.
-  Eigen::Matrix<double, kN, kN, Eigen::RowMajor> M;
-  eq_->massMatrix(ev.q.data(), sym_, M.data());
   Eigen::Matrix<double, kN, 1> c;
-  eq_->velocityTerms(ev.q.data(), ev.qd.data(), sym_, c.data());
-  return M * ev.qdd + c;
+  eq_->velocityTerms(ev.q.data(), ev.qd.data(), ev.trig, sym_, c.data());
+  return massMatrix(ev.q) * ev.qdd + c;
 }
 
 Eigen::VectorXd ClosedFormModel::stateAtRest(const Eigen::VectorXd& q) const {
@@ -349,9 +339,19 @@ Eigen::VectorXd ClosedFormModel::stateAtRest(const Eigen::VectorXd& q) const {
   return y;
 }
 
+bool ClosedFormModel::holdsEvaluationAt(double t, const Eigen::VectorXd& y) const {
+  return last_valid_ && t == last_t_ && y.head<2 * kN>() == last_y_;
+}
+
 void ClosedFormModel::derivative(double t, const Eigen::VectorXd& y, Eigen::VectorXd& ydot) {
-  Evaluation ev;
-  evaluate(t, y.head(kN), y.segment(kN, kN), ev);
+  if (!holdsEvaluationAt(t, y)) {
+    last_valid_ = false;   // (until evaluate returns: it may throw)
+    evaluate(t, y.head(kN), y.segment(kN, kN), last_, nullptr, false);   // (its kinetic energy: channels())
+    last_t_ = t;
+    last_y_ = y.head<2 * kN>();
+    last_valid_ = true;
+  }
+  const Evaluation& ev = last_;
   ydot.resize(stateSize());
   ydot.head(kN) = ev.qd;
   ydot.segment(kN, kN) = ev.qdd;
@@ -368,16 +368,19 @@ Eigen::VectorXd ClosedFormModel::staticEquilibrium(const RailInputs& inputs) {
   Evaluation ev;
   auto residual = [&](const Eigen::VectorXd& q) {
     evaluate(0.0, q, zero, ev, &inputs);
-    Eigen::Matrix<double, kN, kN, Eigen::RowMajor> M;
-    eq_->massMatrix(q.data(), sym_, M.data());
-    return Eigen::VectorXd(M * ev.qdd);
+    return Eigen::VectorXd(massMatrix(q) * ev.qdd);
   };
   return solver::solveStaticEquilibrium(residual, kN, 1e-9 * weight_on_coordinate_lb_[Z1], "closedform", coordinateNames(), likelyParametersFor);
 }
 
 void ClosedFormModel::channels(double t, const Eigen::VectorXd& y, std::vector<double>& out) {
-  Evaluation ev;
-  evaluate(t, y.head(kN), y.segment(kN, kN), ev);
+  // at a step's end the integrator has just evaluated the derivative there (first same as last)
+  const bool reuse = holdsEvaluationAt(t, y);
+  if (reuse)
+    last_.kinetic_energy_in_lb = 0.5 * mass_blocks_.quadraticForm(last_.mass.data(), last_.qd);
+  else
+    evaluate(t, y.head(kN), y.segment(kN, kN), scratch_);
+  const Evaluation& ev = reuse ? last_ : scratch_;
   channels::ChannelInputs in;
   for (int i = 0; i < kN; ++i) in.q[i] = ev.q[i];
   for (int c = 0; c < channels::kChannelElements; ++c) {
@@ -387,12 +390,9 @@ void ClosedFormModel::channels(double t, const Eigen::VectorXd& y, std::vector<d
   in.travel_to_solid_in = sym_.TL;
   // T5000 points: a = J qdd + (dJ/dt) qd, in the generated order (front/rear vertical,
   // front/rear roof lateral, front/rear floor lateral)
-  std::array<double, generated::kNumPoints> pos{}, conv{};
-  Eigen::Matrix<double, generated::kNumPoints, kN, Eigen::RowMajor> JP;
-  eq_->carbodyPoints(ev.q.data(), ev.qd.data(), sym_, pos.data(), JP.data(), conv.data());
-  const Eigen::Matrix<double, generated::kNumPoints, 1> acc =
-      JP * ev.qdd + Eigen::Map<Eigen::Matrix<double, generated::kNumPoints, 1>>(conv.data());
-  for (int k = 0; k < generated::kNumPoints; ++k) in.t5000_accel_in_per_s2[k] = acc[k];
+  std::array<double, generated::kNumPoints> pos;
+  eq_->carbodyPoints(ev.q.data(), ev.qd.data(), ev.qdd.data(), ev.trig, sym_, pos.data(),
+                     in.t5000_accel_in_per_s2.data());
   channels::assemblePaperStateChannels(in, ev.qdd.data(), ev.kinetic_energy_in_lb, ev.potential_energy_in_lb, y.data(),
                                        static_cast<std::size_t>(y.size()), freight_channels_, out);
 }

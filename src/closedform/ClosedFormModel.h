@@ -59,6 +59,8 @@ struct Evaluation {
   double potential_energy_in_lb = 0.0;         // springs + gravity
   double dissipated_power_in_lb_per_s = 0.0;   // sum F_damper gdot >= 0
   double input_power_in_lb_per_s = 0.0;        // work rate of the rail and coupler inputs
+  generated::Trigonometry trig;                // sines and cosines of the angles of q
+  MassBlocks::Packed mass;                     // M(q), block by block (closedform/MassBlocks.h)
 };
 
 struct ClosedFormOptions {
@@ -92,10 +94,11 @@ class ClosedFormModel : public Engine {
   std::vector<double> inputKinkTimes(double t_end) const override { return track_.kinkTimes(t_end); }
 
   /// Full evaluation at (t, q, qd) with the scenario's inputs at t, or, when
-  /// `frozen` is given, with those inputs held still (zero rates).
+  /// `frozen` is given, with those inputs held still (zero rates); without the kinetic energy
+  /// (left 0) when `kinetic_energy` is false (derivative(): only the channels need it).
   void evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
                 const Eigen::Ref<const Eigen::VectorXd>& qd, Evaluation& ev,
-                const RailInputs* frozen = nullptr) const;
+                const RailInputs* frozen = nullptr, bool kinetic_energy = true) const;
 
   /// Generalized forces Q(q, qd, t) (springs, dampers, gravity), without inertia.
   Eigen::Matrix<double, kN, 1> generalizedForces(const Evaluation& ev) const;
@@ -133,10 +136,18 @@ class ClosedFormModel : public Engine {
   std::array<int, channels::kChannelElements> channel_elements_{};
   std::vector<int> clearance_elements_;   // the witnesses' elements   // element of each channel element
   /// The block structure of M (block diagonal by body in the paper variant; the corrected
-  /// variant couples the car body and the bolsters), found once from the generated M.
-  MassBlocks findMassBlocks() const;
+  /// variant couples the car body and the bolsters), as the generator found it.
   MassBlocks mass_blocks_;
   mutable long evaluations_ = 0;
+  /// The last derivative() evaluation, at (last_t_, last_y_): the integrator asks for the
+  /// channels and the witnesses where it has just evaluated the derivative (a step's end, first
+  /// same as last), and gets them from it without a second evaluation.
+  bool holdsEvaluationAt(double t, const Eigen::VectorXd& y) const;
+  Evaluation last_;
+  Evaluation scratch_;   // channels() elsewhere (e.g. mid-step), leaving last_ as it is
+  double last_t_ = 0.0;
+  Eigen::Matrix<double, 2 * kN, 1> last_y_;
+  bool last_valid_ = false;
 };
 
 }  // namespace railcar::closedform

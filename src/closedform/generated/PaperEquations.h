@@ -60,6 +60,15 @@ struct PaperSymbols {
   double hc;
 };
 
+/// The sines and cosines of the 15 rotation angles (psi1, phi1, alpha1, ...), in that order: computed once
+/// per evaluation by trigonometry() and read by every function below.
+inline constexpr int kNumAngles = 15;
+struct Trigonometry {
+  double s[kNumAngles];
+  double c[kNumAngles];
+};
+void trigonometry(const double* q, Trigonometry& T);
+
 /// Element names (in the order of g, J) and the paper's symbol for each.
 extern const char* const kElementNames[kNumElements];
 extern const char* const kElementPaperSymbols[kNumElements];
@@ -68,17 +77,32 @@ extern const char* const kPointNames[kNumPoints];
 /// One variant of the equations (the same elements and points in the same order).
 struct Equations {
   const char* variant;   // "paper" | "corrected"
-  /// M(q) = d2E/dqd2 (n x n).
-  void (*massMatrix)(const double* q, const PaperSymbols& p, double* M);
+  /// The blocks of M (the connected components of its pattern; M is zero outside them):
+  /// block k holds the coordinates mass_block_coordinates[mass_block_start[k] ..
+  /// mass_block_start[k + 1]), ascending; blocks ordered by their first coordinate.
+  int num_mass_blocks;
+  const int* mass_block_start;         // num_mass_blocks + 1
+  const int* mass_block_coordinates;   // n
+  /// M(q) = d2E/dqd2, block by block: each block's n_k x n_k entries row-major, one block
+  /// after the other (sum n_k^2 <= n^2 values).
+  void (*massMatrix)(const double* q, const Trigonometry& T, const PaperSymbols& p, double* M);
   /// c(q, qd) = (d/dq dE/dqd) qd - dE/dq, so that M qdd + c = Q.
-  void (*velocityTerms)(const double* q, const double* qd, const PaperSymbols& p, double* c);
-  /// Deflection g_e(q, u) of every element, its Jacobian dg_e/dq (kNumElements x n)
-  /// and its explicit rate from the inputs, dg_e/du * ud.
-  void (*deflections)(const double* q, const double* u, const double* ud, const PaperSymbols& p,
-                      double* g, double* J, double* g_input_rate);
-  /// Car-body points (T5000): position, Jacobian (kNumPoints x n) and (dJ/dt) qd.
-  void (*carbodyPoints)(const double* q, const double* qd, const PaperSymbols& p,
-                        double* position, double* J, double* convective);
+  void (*velocityTerms)(const double* q, const double* qd, const Trigonometry& T, const PaperSymbols& p,
+                        double* c);
+  /// Deflection g_e(q, u) of every element (kNumElements).
+  void (*deflections)(const double* q, const double* u, const Trigonometry& T, const PaperSymbols& p,
+                      double* g);
+  /// Its rate gdot_e = dg_e/dq qd + dg_e/du ud, and the explicit rate from the inputs alone,
+  /// g_input_rate_e = dg_e/du ud (the Jacobian's non-zeros only; J is never stored).
+  void (*deflectionRates)(const double* q, const double* qd, const double* ud, const Trigonometry& T,
+                          const PaperSymbols& p, double* gdot, double* g_input_rate);
+  /// The generalized forces of element forces F_e acting along their deflections:
+  /// Q = -sum_e F_e dg_e/dq (n).
+  void (*elementForces)(const double* q, const Trigonometry& T, const PaperSymbols& p, const double* F,
+                        double* Q);
+  /// Car-body points (T5000): position and acceleration J qdd + (dJ/dt) qd.
+  void (*carbodyPoints)(const double* q, const double* qd, const double* qdd, const Trigonometry& T,
+                        const PaperSymbols& p, double* position, double* acceleration);
 };
 
 /// The paper's energies (App. A), PaperEquations.cpp.
