@@ -29,6 +29,11 @@ RailJoints::RailJoints(const RailJointsSpec& spec, const VehicleParameters& vehi
     case JointStagger::InPhase: right_phase_ = 0.0; break;              // C-5 bounce
     case JointStagger::Offset: right_phase_ = pi * spec_.stagger_offset_in / RL; break;
   }
+  for (int i = 0; i < 8; ++i) {
+    const double phase = (i % 2 == 0) ? axle_phase_[i / 2] : axle_phase_[i / 2] + right_phase_;
+    cos_phase_[i] = std::cos(phase);
+    sin_phase_[i] = std::sin(phase);
+  }
 }
 
 void RailJoints::shape(double u, double& f, double& df) const {
@@ -75,17 +80,26 @@ void RailJoints::addInputs(double t, RailInputs& in) const {
   }
   const bool paper_form = spec_.shape == JointShape::RectifiedSine && spec_.cycles == 0;
   const double ratio = spec_.lateral_to_vertical_ratio;
+  // The paper's form: one sincos(omega t) for the 8 wheels by the angle-difference identity
+  // (within a few ulp of sin(omega t - phase); at a rail joint's cusp the breakpoint stages sit
+  // 1e-12 s inside their side, |arg| ~ 1e-11, far above that, so each side keeps its sign).
+  double sin_wt = 0.0, cos_wt = 1.0;
+  if (paper_form) {
+    sin_wt = std::sin(omega_ * t);
+    cos_wt = std::cos(omega_ * t);
+  }
   for (int i = 0; i < 8; ++i) {
-    const int axle = i / 2;
-    const double phase = (i % 2 == 0) ? axle_phase_[axle] : axle_phase_[axle] + right_phase_;
-    const double arg = omega_ * t - phase;
     double v, v_dot;
-    if (paper_form) {   // C-5: V = S |sin(omega t - phase)|, exactly as the former TrackInput
-      const double s = std::sin(arg);
+    if (paper_form) {   // C-5: V = S |sin(omega t - phase)|
+      const double s = sin_wt * cos_phase_[i] - cos_wt * sin_phase_[i];
+      const double c = cos_wt * cos_phase_[i] + sin_wt * sin_phase_[i];
       const double sgn = (s > 0.0) - (s < 0.0);
       v = S * std::fabs(s);
-      v_dot = S_dot * std::fabs(s) + S * omega_ * std::cos(arg) * sgn;
+      v_dot = S_dot * std::fabs(s) + S * omega_ * c * sgn;
     } else {
+      const int axle = i / 2;
+      const double phase = (i % 2 == 0) ? axle_phase_[axle] : axle_phase_[axle] + right_phase_;
+      const double arg = omega_ * t - phase;
       double f, df;
       shape(arg / units::kPi, f, df);
       v = S * f;

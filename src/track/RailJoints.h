@@ -41,6 +41,9 @@ class RailJoints : public TrackSource {
   double omega_;
   double right_phase_;               // pi u_stagger of the right rail
   std::array<double, 4> axle_phase_; // pi x_a / RL as C-5 forms them
+  // cos and sin of each wheel's phase (left, right per axle), so that the paper's form takes one
+  // sincos(omega t) per evaluation: sin(omega t - phase) = sin cos(phase) - cos sin(phase)
+  std::array<double, 8> cos_phase_{}, sin_phase_{};
 };
 
 }  // namespace railcar

@@ -1,6 +1,9 @@
-// The rail_joints source reproduces the former C-5 TrackInput bit for bit; each wheel sees
+// The rail_joints source reproduces the former C-5 TrackInput to round-off (it takes sin(omega t -
+// phase) by the angle-difference identity, one sincos per evaluation); each wheel sees
 // the same track delayed by its axle position; rates are the analytic slope x speed.
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -62,16 +65,56 @@ void expectBitIdentical(const RailInputs& a, const RailInputs& b, double t) {
   }
 }
 
-TEST(RailJoints, ThePapersTwoCasesAreBitIdenticalToTheFormerC5Inputs) {
+/// Within a few ulp of the argument omega t (the former form's omega t - phase rounds to ulp(omega t),
+/// which grows with t) times S (inputs) and S omega (rates). Rates may take the other side's sign only
+/// where |sin| is itself round-off (a cusp hit exactly).
+void expectRoundOffClose(const RailInputs& a, const RailInputs& b, double S, double omega, double t) {
+  const double ulps = 8.0 * 2.2e-16 * std::max(1.0, omega * t);
+  const double tol_v = ulps * S, tol_rate = ulps * S * omega;
+  for (int i = 0; i < 8; ++i) {
+    EXPECT_NEAR(a.v[i], b.v[i], tol_v) << "V" << i + 1 << " t=" << t;
+    EXPECT_NEAR(a.r[i], b.r[i], tol_v) << "R" << i + 9 << " t=" << t;
+    if (b.v[i] > 1e3 * tol_v) {
+      EXPECT_NEAR(a.v_dot[i], b.v_dot[i], tol_rate) << "V" << i + 1 << "dot t=" << t;
+      EXPECT_NEAR(a.r_dot[i], b.r_dot[i], tol_rate) << "R" << i + 9 << "dot t=" << t;
+    }
+  }
+}
+
+TEST(RailJoints, ThePapersTwoCasesAgreeWithTheFormerC5InputsToRoundOff) {
   for (const char* name : {"rocking", "bounce"}) {
     const auto c = test_support::loadShipped(name);
     ASSERT_EQ(c.scenario.track.rail_joints.size(), 1u);
     const TrackInput input(c.scenario, c.vehicle);
+    const RailJointsSpec& spec = c.scenario.track.rail_joints[0];
+    const double omega = units::kPi * c.scenario.speed_mph * units::kInPerSecPerMph / c.vehicle.track.rail_length_in;
     for (int k = 0; k <= 20000; ++k) {
       const double t = c.scenario.duration_s * k / 20000.0;
-      expectBitIdentical(input.at(t), formerC5(c.scenario.track.rail_joints[0], c.vehicle, c.scenario.speed_mph, t), t);
+      expectRoundOffClose(input.at(t), formerC5(spec, c.vehicle, c.scenario.speed_mph, t), spec.amplitude_in, omega, t);
     }
   }
+}
+
+TEST(RailJoints, EachSideOfACuspKeepsItsOwnRateSign) {
+  // 1e-12 s either side of every cusp of the first 4 s (where the integrator's breakpoint stages
+  // evaluate), the rate has the sign of its own side: falling into the cusp, rising out of it.
+  const auto c = test_support::loadShipped("rocking");
+  const TrackInput input(c.scenario, c.vehicle);
+  const std::vector<double> kinks = input.kinkTimes(4.0);
+  ASSERT_GT(kinks.size(), 20u);
+  int checked = 0;
+  for (double b : kinks) {
+    if (b <= 0.0) continue;
+    const double d = 1e-12 * std::max(1.0, b);
+    const RailInputs before = input.at(b - d), after = input.at(b + d);
+    for (int i = 0; i < 8; ++i) {
+      if (before.v[i] > 1e-9 || after.v[i] > 1e-9) continue;   // another wheel's cusp
+      EXPECT_LT(before.v_dot[i], 0.0) << "V" << i + 1 << " before the cusp at t=" << b;
+      EXPECT_GT(after.v_dot[i], 0.0) << "V" << i + 1 << " after the cusp at t=" << b;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 20);
 }
 
 TEST(RailJoints, TheShippedPaperSpecsAreTheScenariosTracks) {
