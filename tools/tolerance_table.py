@@ -28,7 +28,11 @@ def run(railcar, args, rtol, events, out):
            "--duration-s", str(args.duration_s), "--rtol", repr(rtol), "--out", out]
     if args.damping:
         cmd += ["--damping", args.damping]
+    if args.truck_type:
+        cmd += ["--truck-type", args.truck_type]
     cmd.append("--event-location" if events else "--no-event-location")
+    if events and args.locate_stick_slip:
+        cmd.append("--locate-stick-slip")
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
@@ -51,6 +55,9 @@ def main():
     p.add_argument("--speed-mph", type=float, default=17.5)
     p.add_argument("--duration-s", type=float, default=15.0)
     p.add_argument("--damping", default="")
+    p.add_argument("--truck-type", default="", help="constant_damped | variable_damped (friction_wedge)")
+    p.add_argument("--locate-stick-slip", action="store_true",
+                   help="the runs with event location (the reference too) also locate the stick-slip wedges' switches")
     p.add_argument("--rtols", default="1e-4,1e-5,1e-6,1e-7")
     p.add_argument("--reference-rtol", type=float, default=1e-10)
     p.add_argument("--events-only", action="store_true", help="only the runs with event location (the default)")

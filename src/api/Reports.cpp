@@ -25,6 +25,7 @@ nlohmann::json runSummaryDocument(const VehicleParameters& vehicle, const Scenar
                 {"integrator", integratorName(io.kind)},
                 {"rtol", io.relative_tolerance},
                 {"event_location", io.locate_events},
+                {"stick_slip_location", io.locate_stick_slip},
                 {"force_evaluations", r.evaluations},
                 {"steps", r.steps},
                 {"rejected_steps", r.rejected_steps},

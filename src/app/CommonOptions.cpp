@@ -147,6 +147,10 @@ void addIntegratorOptions(CLI::App* cmd, IntegratorChoice& c) {
                       " (docs/performance.md)")
       ->check(checkedNumber(option_bounds::kRtol));
   addEventLocationOptions(cmd, c.event_location);
+  cmd->add_flag("--locate-stick-slip", c.stick_slip_location,
+                "dopri5 with event location: also end a step at the friction_wedge bristles' branch switches "
+                "(slip entered or left, the limit reached; docs/numerics.md \"Event location\"); off by default: "
+                "about twice the evaluations for little accuracy (docs/performance.md)");
 }
 
 void addSteadyStateOptions(CLI::App* cmd, SteadyStateChoice& c) {
@@ -172,7 +176,9 @@ IntegratorOptions integratorOptions(const IntegratorChoice& c, const std::string
   o.rk4_step_s = c.step_s;
   o.relative_tolerance = c.rtol;
   o.locate_events = c.event_location;
-  return integratorOptionsFor(o);
+  IntegratorOptions io = integratorOptionsFor(o);
+  io.locate_stick_slip = c.stick_slip_location;
+  return io;
 }
 
 ProgressBar::ProgressBar(bool quiet) : enabled_(!quiet && isatty(STDERR_FILENO)) {}

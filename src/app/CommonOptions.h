@@ -74,6 +74,7 @@ struct IntegratorChoice {
   double step_s = 1.0e-4;
   std::optional<double> rtol;          // empty: the engine's default (defaultRelativeTolerance)
   bool event_location = true;          // --event-location / --no-event-location (docs/numerics.md "Event location")
+  bool stick_slip_location = false;    // --locate-stick-slip (IntegratorOptions::locate_stick_slip)
 };
 
 void addIntegratorOptions(CLI::App* cmd, IntegratorChoice& c);

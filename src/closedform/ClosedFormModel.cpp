@@ -104,6 +104,8 @@ ClosedFormModel::ClosedFormModel(const VehicleParameters& v, const Scenario& sce
   weight_on_coordinate_lb_[Z6] = s.m6 * g;
 
   buildElements(v, options.damping, scenario.speed_mph);
+  if (options.damping == DampingModel::FrictionWedge)   // docs/damping.md D7
+    wedges_ = WedgeStates(v, [this](const std::string& n) { return elementIndex(n); });
   freight_channels_ = !scenario.freight_elements.empty();
   for (const std::string& c : freightElementChannelNames(scenario)) channel_names_.push_back(c);
   spring_on_.fill(true);
@@ -124,7 +126,12 @@ void ClosedFormModel::witnesses(double t, const Eigen::VectorXd& y, Eigen::Vecto
   std::array<double, kNE> g{}, g_rate{};
   eq_->deflections(y.data(), u.data(), ud.data(), sym_, g.data(), J.data(), g_rate.data());
   w.resize(numWitnesses());
-  for (int i = 0; i < numWitnesses(); ++i) w[i] = g[clearance_elements_[i]];
+  const int nc = static_cast<int>(clearance_elements_.size());
+  for (int i = 0; i < nc; ++i) w[i] = g[clearance_elements_[i]];
+  if (wedges_.count() == 0) return;
+  const Eigen::Matrix<double, kNE, 1> gdot =
+      J * y.segment<kN>(kN) + Eigen::Map<const Eigen::Matrix<double, kNE, 1>>(g_rate.data());
+  wedges_.witnesses(y.data() + 2 * kN + 2, g.data(), gdot.data(), w.data() + nc);
 }
 
 Eigen::VectorXd ClosedFormModel::accelerationsAt(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
@@ -181,15 +188,11 @@ void ClosedFormModel::buildElements(const VehicleParameters& v, DampingModel dam
   // Equivalent viscous coefficient of one wedge (C-1), shared by the engines.
   const auto& d = v.damping;
   const bool coulomb = damping == DampingModel::Coulomb;
-  const bool wedge = damping == DampingModel::FrictionWedge;   // docs/damping.md (regularized here)
+  const bool wedge = damping == DampingModel::FrictionWedge;   // the bristles of WedgeStates (D7)
   const double c_eq = coulomb || wedge ? 0.0 : wedgeEquivalentViscous_lb_s_per_in(v, speed_mph);
   vertical_c_ = c_eq;
   const double c_vert = c_eq;
   const double f_vert = coulomb ? d.wedge_friction_force_lb : 0.0;
-  // friction_wedge: the wedge elements' stroke limits (model/WedgeDamping.h, docs/damping.md D6)
-  const WedgeElementLimits limits = wedge ? wedgeElementLimits(v) : WedgeElementLimits{};
-  const StrokeForces wedge_const = limits.vertical, wedge_slope = limits.vertical_per_in;
-  const double wedge_lat = limits.lateral_lb;
 
   elements_.clear();
   for (int k = 0; k < kNE; ++k) {
@@ -210,18 +213,14 @@ void ClosedFormModel::buildElements(const VehicleParameters& v, DampingModel dam
     } else if (starts("susp_")) {
       e.stiffness_lb_per_in = v.suspension.vertical_stiffness_lb_per_in;
       e.damping_lb_s_per_in = c_vert;        // C13..C20, one wedge per spring
-      e.coulomb_force_lb = f_vert + wedge_const.up_lb;
-      e.coulomb_down_force_lb = f_vert + wedge_const.down_lb;
-      e.coulomb_up_lb_per_in = wedge_slope.up_lb;
-      e.coulomb_down_lb_per_in = wedge_slope.down_lb;
+      e.coulomb_force_lb = f_vert;
     } else if (starts("bottom_")) {
       e.stiffness_lb_per_in = v.suspension.bottoming_stiffness_lb_per_in;
     } else if (starts("lat_")) {
       // each lateral element is a pair of springs/dampers (one per side frame)
       e.stiffness_lb_per_in = 2.0 * v.suspension.lateral_stiffness_lb_per_in;
       e.damping_lb_s_per_in = 2.0 * d.lateral_to_vertical_ratio * c_vert;
-      e.coulomb_force_lb = 2.0 * d.lateral_to_vertical_ratio * f_vert + 2.0 * wedge_lat;
-      e.coulomb_down_force_lb = e.coulomb_force_lb;
+      e.coulomb_force_lb = 2.0 * d.lateral_to_vertical_ratio * f_vert;
     } else if (starts("gib_")) {
       e.stiffness_lb_per_in = v.suspension.gib_stiffness_lb_per_in;
     } else if (starts("tracklat_")) {
@@ -261,7 +260,7 @@ Eigen::Matrix<double, kN, kN> ClosedFormModel::massMatrix(
 
 void ClosedFormModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
                                const Eigen::Ref<const Eigen::VectorXd>& qd, Evaluation& ev,
-                               const RailInputs* frozen) const {
+                               const RailInputs* frozen, const double* z) const {
   ++evaluations_;
   ev.q = q.head<kN>();
   ev.qd = qd.head<kN>();
@@ -287,13 +286,8 @@ void ClosedFormModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>
     double fd = 0.0;
     if (damper_on_[k]) {   // (switched off only by the audit)
       if (e.damping_lb_s_per_in != 0.0) fd += e.damping_lb_s_per_in * ev.gdot[k];
-      if (e.coulomb_force_lb != 0.0 || e.coulomb_down_force_lb != 0.0 || e.coulomb_up_lb_per_in != 0.0 ||
-          e.coulomb_down_lb_per_in != 0.0) {   // SGNFUN, or the wedge's stroke limits (docs/damping.md)
-        const double compression = std::max(-gk, 0.0);
-        const double limit = ev.gdot[k] >= 0.0 ? e.coulomb_force_lb + e.coulomb_up_lb_per_in * compression
-                                               : e.coulomb_down_force_lb + e.coulomb_down_lb_per_in * compression;
-        fd += limit * std::tanh(ev.gdot[k] / coulomb_velocity_in_per_s_);
-      }
+      if (e.coulomb_force_lb != 0.0)   // SGNFUN
+        fd += e.coulomb_force_lb * std::tanh(ev.gdot[k] / coulomb_velocity_in_per_s_);
     }
     ev.spring_force_lb[k] = fs;
     ev.damper_force_lb[k] = fd;
@@ -301,6 +295,19 @@ void ClosedFormModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>
     // d(E+V)/dt = sum (fs + fd) g_t - sum fd gdot  (docs/model.md "Energy balance")
     P_diss += fd * ev.gdot[k];
     P_in += (fs + fd) * ev.g_input_rate[k];
+  }
+  if (wedges_.count() > 0) {   // friction_wedge: the bristle forces on their elements (WedgeStates)
+    static constexpr std::array<double, WedgeStates::kWedges> kUnloaded{};
+    std::array<double, kNE> fw{};
+    const WedgeStates::Totals w = wedges_.evaluate(z ? z : kUnloaded.data(), ev.g.data(), ev.gdot.data(),
+                                                   damper_on_.data(), fw.data(), ev.zdot.data());
+    for (int k = 0; k < kNE; ++k) {
+      ev.damper_force_lb[k] += fw[k];
+      F[k] += fw[k];
+      P_in += fw[k] * ev.g_input_rate[k];
+    }
+    V += w.stored_energy_in_lb;   // the bristles' (docs/damping.md D4)
+    P_diss += w.dissipated_power_in_lb_per_s;
   }
   for (int i = 0; i < kN; ++i) V += weight_on_coordinate_lb_[i] * ev.q[i];
 
@@ -349,14 +356,23 @@ Eigen::VectorXd ClosedFormModel::stateAtRest(const Eigen::VectorXd& q) const {
   return y;
 }
 
+const double* ClosedFormModel::bristles(const Eigen::VectorXd& y) const {
+  if (wedges_.count() == 0) return nullptr;
+  RAILCAR_CHECK(y.size() == stateSize(), "closedform",
+                "the state has " + std::to_string(y.size()) + " entries, the engine's " + std::to_string(stateSize()) +
+                    " (q, qd, 2 energies and the stick-slip wedges' bristle deflections)");
+  return y.data() + 2 * kN + 2;
+}
+
 void ClosedFormModel::derivative(double t, const Eigen::VectorXd& y, Eigen::VectorXd& ydot) {
   Evaluation ev;
-  evaluate(t, y.head(kN), y.segment(kN, kN), ev);
+  evaluate(t, y.head(kN), y.segment(kN, kN), ev, nullptr, bristles(y));
   ydot.resize(stateSize());
   ydot.head(kN) = ev.qd;
   ydot.segment(kN, kN) = ev.qdd;
   ydot[2 * kN] = ev.dissipated_power_in_lb_per_s;
   ydot[2 * kN + 1] = ev.input_power_in_lb_per_s;
+  for (int i = 0; i < wedges_.count(); ++i) ydot[2 * kN + 2 + i] = ev.zdot[i];
   if (!ydot.allFinite())
     throw Error("closedform: the state derivative is not finite at t = " + std::to_string(t) +
                 " s (the run diverged)");
@@ -377,7 +393,7 @@ Eigen::VectorXd ClosedFormModel::staticEquilibrium(const RailInputs& inputs) {
 
 void ClosedFormModel::channels(double t, const Eigen::VectorXd& y, std::vector<double>& out) {
   Evaluation ev;
-  evaluate(t, y.head(kN), y.segment(kN, kN), ev);
+  evaluate(t, y.head(kN), y.segment(kN, kN), ev, nullptr, bristles(y));
   channels::ChannelInputs in;
   for (int i = 0; i < kN; ++i) in.q[i] = ev.q[i];
   for (int c = 0; c < channels::kChannelElements; ++c) {

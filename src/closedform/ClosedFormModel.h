@@ -9,6 +9,7 @@
 //                     also compression-only center plates and wheels, a zero gap)
 //   viscous damper    F = c gdot                    (C-1 equivalent viscous)
 //   Coulomb damper    F = F0 tanh(gdot / v_eps)     (SGNFUN, regularized: docs/model.md)
+//   friction wedge    the stick-slip bristle law with one state z per wedge (closedform/WedgeStates.h)
 // and the generalized force of each element is Q = -F dg/dq.
 #include <array>
 #include <string>
@@ -17,6 +18,7 @@
 #include <Eigen/Core>
 
 #include "closedform/MassBlocks.h"
+#include "closedform/WedgeStates.h"
 #include "closedform/generated/PaperEquations.h"
 #include "model/VehicleParameters.h"
 #include "output/ChannelAssembly.h"
@@ -39,12 +41,7 @@ struct Element {
   ElementLaw law;
   double stiffness_lb_per_in;    // k (lb/rad... for angular springs: in*lb/rad)
   double damping_lb_s_per_in;    // c, viscous (0: none)
-  double coulomb_force_lb;       // F0, Coulomb (0: none); the upstroke limit (gdot > 0)
-  // friction_wedge (docs/damping.md): F = F_lim tanh(gdot / v_eps), F_lim = coulomb_force_lb +
-  // up_per_in max(-g, 0) for gdot >= 0, coulomb_down_force_lb + down_per_in max(-g, 0) below
-  double coulomb_down_force_lb = 0.0;            // downstroke limit (= F0 for SGNFUN: set both!)
-  double coulomb_up_lb_per_in = 0.0;             // variable-damped: per inch of compression
-  double coulomb_down_lb_per_in = 0.0;
+  double coulomb_force_lb;       // F0, Coulomb (0: none)
 };
 
 /// Everything computed at one (t, y): forces, accelerations, energies.
@@ -53,12 +50,13 @@ struct Evaluation {
   Eigen::Matrix<double, kN, 1> q, qd, qdd;
   std::array<double, kNE> g{}, gdot{}, g_input_rate{};
   std::array<double, kNE> spring_force_lb{};   // k delta g (0 for open clearances)
-  std::array<double, kNE> damper_force_lb{};   // c gdot or F0 tanh(gdot/v)
+  std::array<double, kNE> damper_force_lb{};   // c gdot, F0 tanh(gdot/v) or the wedges' bristle forces
   std::array<bool, kNE> engaged{};             // clearance closed (always true for springs)
   double kinetic_energy_in_lb = 0.0;
   double potential_energy_in_lb = 0.0;         // springs + gravity
   double dissipated_power_in_lb_per_s = 0.0;   // sum F_damper gdot >= 0
   double input_power_in_lb_per_s = 0.0;        // work rate of the rail and coupler inputs
+  std::array<double, WedgeStates::kWedges> zdot{};   // the stick-slip wedges' bristle rates (in/s)
 };
 
 struct ClosedFormOptions {
@@ -75,7 +73,9 @@ class ClosedFormModel : public Engine {
   std::string name() const override;
   ClosedFormVariant variant() const { return variant_; }
   int numCoordinates() const override { return kN; }
-  int stateSize() const override { return 2 * kN + 2; }
+  /// y = [q; qd; dissipated; input work; z], z: the stick-slip wedges' bristle deflections
+  /// (friction_wedge only; the Simbody engine's layout, closedform/WedgeStates.h)
+  int stateSize() const override { return 2 * kN + 2 + wedges_.count(); }
   RailInputs railInputs(double t) const override { return track_.at(t); }
   Eigen::VectorXd staticEquilibrium(const RailInputs& inputs) override;
   Eigen::VectorXd stateAtRest(const Eigen::VectorXd& q) const override;
@@ -86,16 +86,21 @@ class ClosedFormModel : public Engine {
   Eigen::VectorXd accelerationsAt(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                   const RailInputs& frozen) override;
   void setForceGroupEnabled(const std::string& group, bool enabled) override;
-  /// The clearance elements' deflections (ElementLaw::Clearance, in element order).
-  int numWitnesses() const override { return static_cast<int>(clearance_elements_.size()); }
+  /// The clearance elements' deflections (ElementLaw::Clearance, in element order), then the
+  /// stick-slip wedges' branch switches (StickSlipLaw::witnesses, in state order).
+  int numWitnesses() const override {
+    return static_cast<int>(clearance_elements_.size()) + wedges_.numWitnesses();
+  }
+  int numStickSlipWitnesses() const override { return wedges_.numWitnesses(); }
   void witnesses(double t, const Eigen::VectorXd& y, Eigen::VectorXd& w) override;
   std::vector<double> inputKinkTimes(double t_end) const override { return track_.kinkTimes(t_end); }
 
   /// Full evaluation at (t, q, qd) with the scenario's inputs at t, or, when
-  /// `frozen` is given, with those inputs held still (zero rates).
+  /// `frozen` is given, with those inputs held still (zero rates); z: the wedges' bristle
+  /// deflections (wedges().count() of them; nullptr: all 0, unloaded).
   void evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
                 const Eigen::Ref<const Eigen::VectorXd>& qd, Evaluation& ev,
-                const RailInputs* frozen = nullptr) const;
+                const RailInputs* frozen = nullptr, const double* z = nullptr) const;
 
   /// Generalized forces Q(q, qd, t) (springs, dampers, gravity), without inertia.
   Eigen::Matrix<double, kN, 1> generalizedForces(const Evaluation& ev) const;
@@ -105,6 +110,7 @@ class ClosedFormModel : public Engine {
   const MassBlocks& massBlocks() const { return mass_blocks_; }
 
   const std::vector<Element>& elements() const { return elements_; }
+  const WedgeStates& wedges() const { return wedges_; }
   int elementIndex(const std::string& name) const;   // throws for an unknown name
   const generated::PaperSymbols& symbols() const { return sym_; }
   const TrackInput& trackInput() const { return track_; }
@@ -125,6 +131,9 @@ class ClosedFormModel : public Engine {
   std::vector<Element> elements_;
   std::array<double, kN> weight_on_coordinate_lb_{};   // m_i g on the z coordinates
   double coulomb_velocity_in_per_s_;
+  WedgeStates wedges_;   // friction_wedge: the stick-slip wedges (none otherwise)
+  /// The bristle deflections in y (nullptr without wedges); with wedges, throws for a y of the wrong size.
+  const double* bristles(const Eigen::VectorXd& y) const;
   // audit masks: which parts of each element act (all, normally)
   std::array<bool, kNE> spring_on_{}, damper_on_{};
   bool gravity_on_ = true;

@@ -70,6 +70,11 @@ class Engine {
   /// the switch (closed while g < 0), in a fixed order of numWitnesses() entries.
   virtual void witnesses(double /*t*/, const Eigen::VectorXd& /*y*/, Eigen::VectorXd& w) { w.resize(0); }
 
+  /// How many of the witnesses, the last ones, are the stick-slip wedges' branch switches
+  /// (StickSlipLaw::witnesses, model/StickSlipFriction.h): located only on request
+  /// (IntegratorOptions::locate_stick_slip), the others whenever events are located.
+  virtual int numStickSlipWitnesses() const { return 0; }
+
   /// Times in (0, t_end) where the engine's rail inputs have a kink (TrackInput::kinkTimes),
   /// sorted: the integrator's breakpoints when it locates events.
   virtual std::vector<double> inputKinkTimes(double /*t_end*/) const { return {}; }

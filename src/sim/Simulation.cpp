@@ -228,9 +228,12 @@ RunResult simulate(Engine& engine, const Scenario& scenario, const IntegratorOpt
       ao.absolute_tolerance = options.absolute_tolerance;
       solver::EventFunctions events;
       if (options.locate_events) {
-        events.count = engine.numWitnesses();
-        events.evaluate = [&engine](double t, const Eigen::VectorXd& y, Eigen::VectorXd& w) {
+        // the stick-slip witnesses are the last ones: left off unless asked for
+        events.count = engine.numWitnesses() - (options.locate_stick_slip ? 0 : engine.numStickSlipWitnesses());
+        const int count = events.count;
+        events.evaluate = [&engine, count](double t, const Eigen::VectorXd& y, Eigen::VectorXd& w) {
           engine.witnesses(t, y, w);
+          if (w.size() > count) w.conservativeResize(count);
         };
       }
       stats = solver::integrateDopri5(f, result.initial_state, grid, ao, breakpoints, observer, step_observer,

@@ -27,6 +27,12 @@ struct IntegratorOptions {
   /// default since issue 16 (fewer evaluations, almost no rejected steps, and the energy balance
   /// closes to round-off); false: the integrator steps over them (--no-event-location).
   bool locate_events = true;
+  /// With locate_events, also the stick-slip wedges' branch switches (friction_wedge damping,
+  /// Engine::numStickSlipWitnesses, docs/numerics.md "Event location"). Off by default: measured
+  /// on the rocking case, it costs 1.5-2.4 times the evaluations for peaks 1-3x closer to the
+  /// reference, and it does not bring Simbody's friction_wedge within 0.1% at rtol 1e-5
+  /// (docs/performance.md); --locate-stick-slip.
+  bool locate_stick_slip = false;
 };
 
 /// Called now and then with the fraction done (0..1) and the simulated time.

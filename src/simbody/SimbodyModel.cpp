@@ -317,6 +317,8 @@ void SimbodyModel::build(const VehicleParameters& v, const Scenario& scenario, D
   for (const auto& [name, at] : deflection_index_)   // the witnesses, in element order
     if (switchesAtZeroDeflection(name, v)) witness_deflections_.push_back(at);
   std::sort(witness_deflections_.begin(), witness_deflections_.end());
+  for (const Element* e : elements_)   // allocated their Z in this order (realizeTopology)
+    if (const auto* w = dynamic_cast<const StickSlipWedge*>(e)) stick_slip_wedges_.push_back(w);
   // where the channels find each element's state (output/ChannelAssembly.h), once
   for (int c = 0; c < channels::kChannelElements; ++c) {
     const std::string name = channels::channelElementNames()[c];
@@ -610,10 +612,13 @@ void SimbodyModel::witnesses(double t, const Eigen::VectorXd& y, Eigen::VectorXd
     last_derivative_valid_ = false;   // the elements' reports are no longer the last derivative's
   }
   w.resize(numWitnesses());
-  for (int i = 0; i < numWitnesses(); ++i) {
+  const int nd = static_cast<int>(witness_deflections_.size());
+  for (int i = 0; i < nd; ++i) {
     const auto& [k, j] = witness_deflections_[i];
     w[i] = elements_[k]->last().deflections[j].g;
   }
+  for (std::size_t b = 0; b < stick_slip_wedges_.size(); ++b)
+    stick_slip_wedges_[b]->witnesses(state_, w.data() + nd + StickSlipLaw::kNumWitnesses * b);
 }
 
 void SimbodyModel::derivative(double t, const Eigen::VectorXd& y, Eigen::VectorXd& ydot) {

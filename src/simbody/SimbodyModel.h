@@ -28,6 +28,7 @@
 #include <Eigen/Core>
 #include <Simbody.h>
 
+#include "model/StickSlipFriction.h"
 #include "model/VehicleParameters.h"
 #include "output/ChannelAssembly.h"
 #include "scenario/Scenario.h"
@@ -41,6 +42,7 @@ namespace railcar::simbody {
 constexpr int kN = 27;
 
 class Gravity;   // forces/Gravity.h
+class StickSlipWedge;   // forces/StickSlipWedge.h
 
 struct SimbodyOptions {
   DampingModel damping;      // overrides the vehicle file's damping.model
@@ -71,7 +73,13 @@ class SimbodyModel : public Engine {
   void setForceGroupEnabled(const std::string& group, bool enabled) override;
   /// The switching elements' deflections (model/SwitchingElements.h), from the last derivative()
   /// when (t, y) is its point (the integrator asks at its last stage), else realized anew.
-  int numWitnesses() const override { return static_cast<int>(witness_deflections_.size()); }
+  /// Then the stick-slip wedges' branch switches (StickSlipLaw::witnesses), in Z order.
+  int numWitnesses() const override {
+    return static_cast<int>(witness_deflections_.size() + StickSlipLaw::kNumWitnesses * stick_slip_wedges_.size());
+  }
+  int numStickSlipWitnesses() const override {
+    return static_cast<int>(StickSlipLaw::kNumWitnesses * stick_slip_wedges_.size());
+  }
   void witnesses(double t, const Eigen::VectorXd& y, Eigen::VectorXd& w) override;
   std::vector<double> inputKinkTimes(double t_end) const override { return inputs_->track().kinkTimes(t_end); }
 
@@ -158,6 +166,7 @@ class SimbodyModel : public Engine {
   Gravity* gravity_impl_ = nullptr;   // owned by forces_
   std::unordered_map<std::string, std::pair<int, int>> deflection_index_;
   std::vector<std::pair<int, int>> witness_deflections_;   // (element, deflection) of each witness
+  std::vector<const StickSlipWedge*> stick_slip_wedges_;   // in element (= Z) order
   double last_derivative_t_ = 0.0;                      // the point of the last derivative()
   Eigen::VectorXd last_derivative_y_;
   Eigen::VectorXd last_derivative_qdd_;                 // its paper accelerations

@@ -51,10 +51,12 @@ Case studyCase(const std::string& scenario_name, railcar::DampingModel damping, 
 }
 
 void study_run(benchmark::State& state, const std::string& engine_name, const std::string& scenario_name,
-               railcar::DampingModel damping, railcar::TruckType truck, bool locate_events = true) {
+               railcar::DampingModel damping, railcar::TruckType truck, bool locate_events = true,
+               bool locate_stick_slip = false) {
   const Case c = studyCase(scenario_name, damping, truck);
   railcar::IntegratorOptions io = railcar::defaultIntegratorOptions(engine_name);
   io.locate_events = locate_events;
+  io.locate_stick_slip = locate_stick_slip;
   railcar::RunResult r;
   double cpu = 0.0;
   for (auto _ : state) {
@@ -142,6 +144,15 @@ BENCHMARK_CAPTURE(study_run, closedform_rocking_viscous_no_events, "closedform",
     ->MeasureProcessCPUTime();
 BENCHMARK_CAPTURE(study_run, simbody_rocking_viscous_no_events, "simbody", "rocking", DampingModel::Viscous,
                   TruckType::ConstantDamped, false)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime();
+// the stick-slip wedges' branch switches located too (--locate-stick-slip, docs/performance.md)
+BENCHMARK_CAPTURE(study_run, closedform_rocking_wedge_constant_stick_slip_events, "closedform", "rocking",
+                  DampingModel::FrictionWedge, TruckType::ConstantDamped, true, true)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime();
+BENCHMARK_CAPTURE(study_run, simbody_rocking_wedge_constant_stick_slip_events, "simbody", "rocking",
+                  DampingModel::FrictionWedge, TruckType::ConstantDamped, true, true)
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime();
 STUDY_RUNS(closedform, bounce);

@@ -158,4 +158,35 @@ TEST(StickSlipLaw, ElasticBelowTheLimitSlidingAtIt) {
 }
 
 }  // namespace
+/// The law's branch switches as witnesses (docs/numerics.md "Event location"): w[0] >= 0 exactly
+/// on the loading slip branch (alpha > 0), w[1] >= 0 exactly on the limit branch, at the up and
+/// the down limit; no loading branch without a limit.
+TEST(StickSlipLaw, WitnessesChangeSignWhereTheBranchesChange) {
+  const StickSlipLaw law{1e5, 200.0, 0.95};
+  const StickSlipLimits L{3000.0, 1000.0, 0.0, 0.0};
+  for (double sgn : {1.0, -1.0}) {   // z >= 0: the up limit; z < 0: the down one
+    const double zss = (sgn > 0 ? 3000.0 : 1000.0) / 1e5;
+    double w[StickSlipLaw::kNumWitnesses];
+    auto at = [&](double a, double v) { law.witnesses(sgn * a, 0.0, sgn * v, L, w); };
+    at(0.94 * zss, 1.0);   // stick, loading
+    EXPECT_LT(w[0], 0.0);
+    EXPECT_LT(w[1], 0.0);
+    EXPECT_EQ(law.alpha(0.94 * zss, true, zss), 0.0);
+    at(0.96 * zss, 1.0);   // loading past beta z_ss: the slip branch
+    EXPECT_GE(w[0], 0.0);
+    EXPECT_GT(law.alpha(0.96 * zss, true, zss), 0.0);
+    at(0.96 * zss, -1.0);  // the same deflection unloading: elastic again
+    EXPECT_LT(w[0], 0.0);
+    at(1.01 * zss, 1.0);   // past z_ss: the limit branch
+    EXPECT_GE(w[1], 0.0);
+    at(0.99 * zss, 1.0);
+    EXPECT_LT(w[1], 0.0);
+  }
+  // no limit (a variable-damped spring past its free length): no slip branch to enter
+  double w[StickSlipLaw::kNumWitnesses];
+  law.witnesses(1e-3, 0.5, 1.0, StickSlipLimits{0.0, 0.0, 1000.0, 1000.0}, w);
+  EXPECT_EQ(w[0], -1.0);
+  EXPECT_GE(w[1], 0.0);
+}
+
 }  // namespace railcar

@@ -3,12 +3,14 @@
 // relative motion beyond the bristle's elastic deflection, no drift under a held load) and
 // slides at its limit, with different limits up and down; in harmonic motion it dissipates
 // per cycle what the equivalent viscous damper of C-1's energy balance dissipates.
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "closedform/ClosedFormModel.h"
 #include "core/Units.h"
 #include "model/WedgeDamping.h"
 #include "sim/Simulation.h"
@@ -211,6 +213,36 @@ TEST(StickSlipWedgeModel, EnergyBalanceHoldsInRocking) {
     // measured 7.9e-6 (constant) and 7.5e-6 (variable) of the dissipated energy at rtol 1e-9:
     // integration error of the energy states; a wrong force or power term gives O(1)
     EXPECT_LT(worst, 4e-5 * scale) << int(type) << ": imbalance " << worst << " of dissipated " << scale;
+  }
+}
+
+/// The two engines with the same stick-slip law (the closed form's bristle states since issue 16,
+/// docs/damping.md D7): a short rocking run's peak-to-peak values agree between Simbody and the
+/// closed form's corrected variant (the paper variant differs at first order where preloads act
+/// through geometry, for every damping model: centre plate and wheels 12-16% here, as with
+/// Coulomb wedges, docs/crosscheck.md). Measured ratios simbody / corrected: roll 0.9993, lateral
+/// 0.9993, centre plate 1.0019, wheels 0.9978, bolster lateral 0.972, freight lateral 0.9953; the
+/// Coulomb wedges' 0.9991-1.0008 (bolster lateral 0.993). Bounds about twice those.
+TEST(StickSlipWedgeModel, ClosedFormAndSimbodyAgreeInShortRocking) {
+  auto f = test_support::loadShipped("rocking");
+  f.scenario.duration_s = 4.0;
+  SimbodyModel sb(f.vehicle, f.scenario, {DampingModel::FrictionWedge});
+  closedform::ClosedFormModel cf(f.vehicle, f.scenario, {DampingModel::FrictionWedge, ClosedFormVariant::Corrected});
+  ASSERT_EQ(sb.stateSize(), cf.stateSize());
+  const IntegratorOptions io;
+  const RunResult rs = simulate(sb, f.scenario, io);
+  const RunResult rc = simulate(cf, f.scenario, io);
+  auto peakToPeak = [](const std::vector<double>& x) {
+    const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
+    return *hi - *lo;
+  };
+  const std::vector<std::pair<const char*, double>> bounds = {
+      {"carbody_roll_deg", 0.01},      {"carbody_lateral_in", 0.01},       {"centerplate_front_lb", 0.01},
+      {"wheels_front_left_lb", 0.01},  {"bolster_front_lateral_lb", 0.06}, {"freight_lateral_accel_g", 0.01}};
+  for (const auto& [ch, bound] : bounds) {
+    const double ps = peakToPeak(rs.series.column(ch)), pc = peakToPeak(rc.series.column(ch));
+    ASSERT_GT(pc, 0.0) << ch;
+    EXPECT_NEAR(ps / pc, 1.0, bound) << ch << ": simbody " << ps << ", closed form " << pc;
   }
 }
 

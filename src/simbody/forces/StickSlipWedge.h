@@ -27,10 +27,7 @@ namespace railcar::simbody {
 
 class StickSlipWedge : public Element {
  public:
-  struct Limits {
-    double up_lb = 0.0, down_lb = 0.0;                    // at zero compression
-    double up_lb_per_in = 0.0, down_lb_per_in = 0.0;      // per inch of compression (-g)
-  };
+  using Limits = StickSlipLimits;   // model/StickSlipFriction.h, shared with the closed form
 
   StickSlipWedge(const std::string& name, const PointPair& pair, const SimTK::Subsystem& forces,
                  const StickSlipLaw& law, const Limits& limits)
@@ -56,14 +53,11 @@ class StickSlipWedge : public Element {
   }
 
   /// The friction limit (lb) for the bristle deflection z (z >= 0: upstroke) at deflection g.
-  double limit(double z, double g) const {
-    const double c = std::max(-g, 0.0);
-    return z >= 0.0 ? lim_.up_lb + lim_.up_lb_per_in * c : lim_.down_lb + lim_.down_lb_per_in * c;
-  }
-  /// Its rate along the motion (lb/s).
-  double limitRate(double z, double g, double gdot) const {
-    if (-g <= 0.0) return 0.0;
-    return -(z >= 0.0 ? lim_.up_lb_per_in : lim_.down_lb_per_in) * gdot;
+  double limit(double z, double g) const { return lim_.limit(z, g); }
+  /// The law's branch-switch witnesses (StickSlipLaw::witnesses) at the state of the last report.
+  void witnesses(const SimTK::State& s, double* w) const {
+    const DeflectionReport& d = last().deflections[0];
+    law_.witnesses(z(s), d.g, d.gdot, lim_, w);
   }
   double z(const SimTK::State& s) const { return forces_.getZ(s)[z_index_]; }
   SimTK::ZIndex zIndex() const { return z_index_; }
@@ -85,7 +79,7 @@ class StickSlipWedge : public Element {
 
  private:
   StickSlipLaw::Result law(const PointPair::Kinematics& k, double zz) const {
-    return law_.evaluate(zz, k.gdot, limit(zz, k.g), limitRate(zz, k.g, k.gdot));
+    return law_.evaluate(zz, k.g, k.gdot, lim_);
   }
 
   PointPair pair_;
