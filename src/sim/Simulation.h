@@ -29,7 +29,7 @@ struct IntegratorOptions {
   bool locate_events = true;
   /// With locate_events, also the stick-slip wedges' branch switches (friction_wedge damping,
   /// Engine::numStickSlipWitnesses, docs/numerics.md "Event location"). Off by default: measured
-  /// on the rocking case, it costs 1.5-2.4 times the evaluations for peaks 1-3x closer to the
+  /// on the rocking case, it costs 1.5-2.2 times the evaluations for peaks 1.2-3.2x closer to the
   /// reference, and it does not bring Simbody's friction_wedge within 0.1% at rtol 1e-5
   /// (docs/performance.md); --locate-stick-slip.
   bool locate_stick_slip = false;

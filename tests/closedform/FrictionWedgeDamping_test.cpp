@@ -3,6 +3,7 @@
 // engine's law, limits and state layout: the wedge force at a bristle deflection (constant- and
 // variable-damped limits), true stick of a bolster kicked below the limit, slip at the limit, and
 // the energy balance of a rocking run.
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -166,6 +167,33 @@ TEST(ClosedFormFrictionWedge, EnergyBalanceHoldsInRocking) {
     // 6.3e-6); a wrong force or power term gives O(1)
     EXPECT_LT(balance.worst_imbalance_in_lb, 1e-6 * balance.dissipated_in_lb)
         << int(type) << ": " << balance.worst_imbalance_in_lb / balance.dissipated_in_lb;
+  }
+}
+
+/// The stick-slip switches are witnesses located only on request (IntegratorOptions::
+/// locate_stick_slip, docs/numerics.md "Event location"): with it the run ends steps at many more
+/// switches, and every channel's peaks stay within 0.1% of the run without it.
+TEST(ClosedFormFrictionWedge, StickSlipSwitchesAreLocatedOnRequest) {
+  auto f = test_support::loadShipped("rocking");
+  f.scenario.duration_s = 2.0;
+  ClosedFormModel m(f.vehicle, f.scenario, {DampingModel::FrictionWedge});
+  ASSERT_EQ(m.numStickSlipWitnesses(), 2 * 16);
+  IntegratorOptions io;
+  io.relative_tolerance = 1e-7;
+  io.absolute_tolerance = 1e-9;
+  const RunResult off = simulate(m, f.scenario, io);
+  io.locate_stick_slip = true;
+  const RunResult on = simulate(m, f.scenario, io);
+  EXPECT_GT(on.events, off.events + 50) << off.events;
+  for (const std::string& ch : m.channelNames()) {
+    const auto& a = off.series.column(ch);
+    const auto& b = on.series.column(ch);
+    const double scale = test_support::maxAbs(a);
+    if (scale < 1e-6) continue;
+    const auto [alo, ahi] = std::minmax_element(a.begin(), a.end());
+    const auto [blo, bhi] = std::minmax_element(b.begin(), b.end());
+    EXPECT_NEAR(*ahi, *bhi, 1e-3 * scale) << ch;
+    EXPECT_NEAR(*alo, *blo, 1e-3 * scale) << ch;
   }
 }
 
