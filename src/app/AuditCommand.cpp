@@ -42,8 +42,8 @@ CLI::App* addAuditCommand(CLI::App& app, AuditOptions& o) {
 int runAuditCommand(const AuditOptions& o) {
   const auto [a, b] = parseEnginePair(o.engines);
   const Loaded l = loadModel(o.model);
-  // the stick-slip wedges carry bristle states (Simbody Z) the audit's (q, qdot) do not set, and
-  // the closed form regularizes them differently (docs/damping.md D7): no like-for-like audit
+  // the stick-slip wedges carry bristle states (both engines, docs/damping.md D7) the audit's
+  // (q, qdot) do not set: no like-for-like audit
   if (l.vehicle.damping.model == DampingModel::FrictionWedge)
     throw Error("--damping: the audit compares viscous or coulomb wedges; friction_wedge (stick-slip, with "
                 "internal bristle states) has no like-for-like acceleration audit");
