@@ -104,6 +104,8 @@ ClosedFormModel::ClosedFormModel(const VehicleParameters& v, const Scenario& sce
   weight_on_coordinate_lb_[Z6] = s.m6 * g;
 
   buildElements(v, options.damping, scenario.speed_mph);
+  if (options.damping == DampingModel::FrictionWedge)   // docs/damping.md D7
+    wedges_ = WedgeStates(v, [this](const std::string& n) { return elementIndex(n); });
   freight_channels_ = !scenario.freight_elements.empty();
   for (const std::string& c : freightElementChannelNames(scenario)) channel_names_.push_back(c);
   spring_on_.fill(true);
@@ -118,16 +120,24 @@ ClosedFormModel::ClosedFormModel(const VehicleParameters& v, const Scenario& sce
 void ClosedFormModel::witnesses(double t, const Eigen::VectorXd& y, Eigen::VectorXd& w) {
   // the deflections alone (no forces, no solve): g(q, u(t))
   w.resize(numWitnesses());
+  const int nc = static_cast<int>(clearance_elements_.size());
   if (holdsEvaluationAt(t, y)) {   // the integrator's last stage, just evaluated
-    for (int i = 0; i < numWitnesses(); ++i) w[i] = last_.g[clearance_elements_[i]];
+    for (int i = 0; i < nc; ++i) w[i] = last_.g[clearance_elements_[i]];
+    if (wedges_.count() > 0) wedges_.witnesses(bristles(y), last_.g.data(), last_.gdot.data(), w.data() + nc);
     return;
   }
-  const auto u = packInputs(track_.at(t), false);
+  const RailInputs inputs = track_.at(t);
+  const auto u = packInputs(inputs, false);
   std::array<double, kNE> g;
   generated::Trigonometry T;
   generated::trigonometry(y.data(), T);
   eq_->deflections(y.data(), u.data(), T, sym_, g.data());
-  for (int i = 0; i < numWitnesses(); ++i) w[i] = g[clearance_elements_[i]];
+  for (int i = 0; i < nc; ++i) w[i] = g[clearance_elements_[i]];
+  if (wedges_.count() == 0) return;
+  const auto ud = packInputs(inputs, true);   // the stick-slip witnesses need the deflection rates too
+  std::array<double, kNE> gdot, g_rate;
+  eq_->deflectionRates(y.data(), y.data() + kN, ud.data(), T, sym_, gdot.data(), g_rate.data());
+  wedges_.witnesses(bristles(y), g.data(), gdot.data(), w.data() + nc);
 }
 
 Eigen::VectorXd ClosedFormModel::accelerationsAt(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
@@ -185,15 +195,11 @@ void ClosedFormModel::buildElements(const VehicleParameters& v, DampingModel dam
   // Equivalent viscous coefficient of one wedge (C-1), shared by the engines.
   const auto& d = v.damping;
   const bool coulomb = damping == DampingModel::Coulomb;
-  const bool wedge = damping == DampingModel::FrictionWedge;   // docs/damping.md (regularized here)
+  const bool wedge = damping == DampingModel::FrictionWedge;   // the bristles of WedgeStates (D7)
   const double c_eq = coulomb || wedge ? 0.0 : wedgeEquivalentViscous_lb_s_per_in(v, speed_mph);
   vertical_c_ = c_eq;
   const double c_vert = c_eq;
   const double f_vert = coulomb ? d.wedge_friction_force_lb : 0.0;
-  // friction_wedge: the wedge elements' stroke limits (model/WedgeDamping.h, docs/damping.md D6)
-  const WedgeElementLimits limits = wedge ? wedgeElementLimits(v) : WedgeElementLimits{};
-  const StrokeForces wedge_const = limits.vertical, wedge_slope = limits.vertical_per_in;
-  const double wedge_lat = limits.lateral_lb;
 
   elements_.clear();
   for (int k = 0; k < kNE; ++k) {
@@ -214,18 +220,14 @@ void ClosedFormModel::buildElements(const VehicleParameters& v, DampingModel dam
     } else if (starts("susp_")) {
       e.stiffness_lb_per_in = v.suspension.vertical_stiffness_lb_per_in;
       e.damping_lb_s_per_in = c_vert;        // C13..C20, one wedge per spring
-      e.coulomb_force_lb = f_vert + wedge_const.up_lb;
-      e.coulomb_down_force_lb = f_vert + wedge_const.down_lb;
-      e.coulomb_up_lb_per_in = wedge_slope.up_lb;
-      e.coulomb_down_lb_per_in = wedge_slope.down_lb;
+      e.coulomb_force_lb = f_vert;
     } else if (starts("bottom_")) {
       e.stiffness_lb_per_in = v.suspension.bottoming_stiffness_lb_per_in;
     } else if (starts("lat_")) {
       // each lateral element is a pair of springs/dampers (one per side frame)
       e.stiffness_lb_per_in = 2.0 * v.suspension.lateral_stiffness_lb_per_in;
       e.damping_lb_s_per_in = 2.0 * d.lateral_to_vertical_ratio * c_vert;
-      e.coulomb_force_lb = 2.0 * d.lateral_to_vertical_ratio * f_vert + 2.0 * wedge_lat;
-      e.coulomb_down_force_lb = e.coulomb_force_lb;
+      e.coulomb_force_lb = 2.0 * d.lateral_to_vertical_ratio * f_vert;
     } else if (starts("gib_")) {
       e.stiffness_lb_per_in = v.suspension.gib_stiffness_lb_per_in;
     } else if (starts("tracklat_")) {
@@ -267,7 +269,7 @@ Eigen::Matrix<double, kN, kN> ClosedFormModel::massMatrix(
 
 void ClosedFormModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
                                const Eigen::Ref<const Eigen::VectorXd>& qd, Evaluation& ev,
-                               const RailInputs* frozen, bool kinetic_energy) const {
+                               const RailInputs* frozen, const double* z, bool kinetic_energy) const {
   ++evaluations_;
   ev.q = q.head<kN>();
   ev.qd = qd.head<kN>();
@@ -292,13 +294,8 @@ void ClosedFormModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>
     double fd = 0.0;
     if (damper_on_[k]) {   // (switched off only by the audit)
       if (e.damping_lb_s_per_in != 0.0) fd += e.damping_lb_s_per_in * ev.gdot[k];
-      if (e.coulomb_force_lb != 0.0 || e.coulomb_down_force_lb != 0.0 || e.coulomb_up_lb_per_in != 0.0 ||
-          e.coulomb_down_lb_per_in != 0.0) {   // SGNFUN, or the wedge's stroke limits (docs/damping.md)
-        const double compression = std::max(-gk, 0.0);
-        const double limit = ev.gdot[k] >= 0.0 ? e.coulomb_force_lb + e.coulomb_up_lb_per_in * compression
-                                               : e.coulomb_down_force_lb + e.coulomb_down_lb_per_in * compression;
-        fd += limit * std::tanh(ev.gdot[k] / coulomb_velocity_in_per_s_);
-      }
+      if (e.coulomb_force_lb != 0.0)   // SGNFUN
+        fd += e.coulomb_force_lb * std::tanh(ev.gdot[k] / coulomb_velocity_in_per_s_);
     }
     ev.spring_force_lb[k] = fs;
     ev.damper_force_lb[k] = fd;
@@ -306,6 +303,19 @@ void ClosedFormModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>
     // d(E+V)/dt = sum (fs + fd) g_t - sum fd gdot  (docs/model.md "Energy balance")
     P_diss += fd * ev.gdot[k];
     P_in += (fs + fd) * ev.g_input_rate[k];
+  }
+  if (wedges_.count() > 0) {   // friction_wedge: the bristle forces on their elements (WedgeStates)
+    static constexpr std::array<double, WedgeStates::kWedges> kUnloaded{};
+    std::array<double, kNE> fw{};
+    const WedgeStates::Totals w = wedges_.evaluate(z ? z : kUnloaded.data(), ev.g.data(), ev.gdot.data(),
+                                                   damper_on_.data(), fw.data(), ev.zdot.data());
+    for (int k = 0; k < kNE; ++k) {
+      ev.damper_force_lb[k] += fw[k];
+      F[k] += fw[k];
+      P_in += fw[k] * ev.g_input_rate[k];
+    }
+    V += w.stored_energy_in_lb;   // the bristles' (docs/damping.md D4)
+    P_diss += w.dissipated_power_in_lb_per_s;
   }
   for (int i = 0; i < kN; ++i) V += weight_on_coordinate_lb_[i] * ev.q[i];
 
@@ -339,16 +349,27 @@ Eigen::VectorXd ClosedFormModel::stateAtRest(const Eigen::VectorXd& q) const {
   return y;
 }
 
+const double* ClosedFormModel::bristles(const Eigen::VectorXd& y) const {
+  if (wedges_.count() == 0) return nullptr;
+  RAILCAR_CHECK(y.size() == stateSize(), "closedform",
+                "the state has " + std::to_string(y.size()) + " entries, the engine's " + std::to_string(stateSize()) +
+                    " (q, qd, 2 energies and the stick-slip wedges' bristle deflections)");
+  return y.data() + 2 * kN + 2;
+}
+
 bool ClosedFormModel::holdsEvaluationAt(double t, const Eigen::VectorXd& y) const {
-  return last_valid_ && t == last_t_ && y.head<2 * kN>() == last_y_;
+  // q, qd and the bristles decide the evaluation (the two energies do not)
+  if (!last_valid_ || t != last_t_ || y.size() != last_y_.size()) return false;
+  const int nz = wedges_.count();
+  return y.head<2 * kN>() == last_y_.head<2 * kN>() && (nz == 0 || y.tail(nz) == last_y_.tail(nz));
 }
 
 void ClosedFormModel::derivative(double t, const Eigen::VectorXd& y, Eigen::VectorXd& ydot) {
   if (!holdsEvaluationAt(t, y)) {
     last_valid_ = false;   // (until evaluate returns: it may throw)
-    evaluate(t, y.head(kN), y.segment(kN, kN), last_, nullptr, false);   // (its kinetic energy: channels())
+    evaluate(t, y.head(kN), y.segment(kN, kN), last_, nullptr, bristles(y), false);   // (its kinetic energy: channels())
     last_t_ = t;
-    last_y_ = y.head<2 * kN>();
+    last_y_ = y;
     last_valid_ = true;
   }
   const Evaluation& ev = last_;
@@ -357,6 +378,7 @@ void ClosedFormModel::derivative(double t, const Eigen::VectorXd& y, Eigen::Vect
   ydot.segment(kN, kN) = ev.qdd;
   ydot[2 * kN] = ev.dissipated_power_in_lb_per_s;
   ydot[2 * kN + 1] = ev.input_power_in_lb_per_s;
+  for (int i = 0; i < wedges_.count(); ++i) ydot[2 * kN + 2 + i] = ev.zdot[i];
   if (!ydot.allFinite())
     throw Error("closedform: the state derivative is not finite at t = " + std::to_string(t) +
                 " s (the run diverged)");
@@ -379,7 +401,7 @@ void ClosedFormModel::channels(double t, const Eigen::VectorXd& y, std::vector<d
   if (reuse)
     last_.kinetic_energy_in_lb = 0.5 * mass_blocks_.quadraticForm(last_.mass.data(), last_.qd);
   else
-    evaluate(t, y.head(kN), y.segment(kN, kN), scratch_);
+    evaluate(t, y.head(kN), y.segment(kN, kN), scratch_, nullptr, bristles(y));
   const Evaluation& ev = reuse ? last_ : scratch_;
   channels::ChannelInputs in;
   for (int i = 0; i < kN; ++i) in.q[i] = ev.q[i];
