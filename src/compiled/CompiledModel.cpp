@@ -49,7 +49,8 @@ CompiledModel::CompiledModel(const VehicleParameters& v, const Scenario& scenari
   if (damping == DampingModel::FrictionWedge)
     throw InputError(v.source_file, "damping.model",
                      "the compiled engine takes viscous or coulomb damping; the stick-slip friction_wedge "
-                     "needs " + spellInput("engine", "simbody"));
+                     "needs its bristle states, which the simbody and closedform engines have (" +
+                         spellInput("engine", "simbody") + ")");
   build(v, scenario, damping);
   freight_channels_ = !scenario.freight_elements.empty();
   for (const std::string& c : freightElementChannelNames(scenario)) channel_names_.push_back(c);

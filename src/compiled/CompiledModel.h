@@ -22,8 +22,8 @@
 // (tests/compiled/CompiledModel_test.cpp, `railcar audit --engine compiled`).
 //
 // Scope: the rigid car body and the paper's one freight element (per-axis cushion allowed);
-// damping viscous or Coulomb (the stick-slip friction_wedge needs Simbody's Z states: use
-// --engine simbody). Other cases throw railcar::Error naming the field.
+// damping viscous or Coulomb (the stick-slip friction_wedge needs bristle states, which the
+// Simbody and closed-form engines have). Other cases throw railcar::Error naming the field.
 #include <array>
 #include <string>
 #include <vector>
