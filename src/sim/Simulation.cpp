@@ -231,10 +231,17 @@ RunResult simulate(Engine& engine, const Scenario& scenario, const IntegratorOpt
         // the stick-slip witnesses are the last ones: left off unless asked for
         events.count = engine.numWitnesses() - (options.locate_stick_slip ? 0 : engine.numStickSlipWitnesses());
         const int count = events.count;
-        events.evaluate = [&engine, count](double t, const Eigen::VectorXd& y, Eigen::VectorXd& w) {
-          engine.witnesses(t, y, w);
-          if (w.size() > count) w.conservativeResize(count);
-        };
+        if (count == engine.numWitnesses()) {
+          events.evaluate = [&engine](double t, const Eigen::VectorXd& y, Eigen::VectorXd& w) {
+            engine.witnesses(t, y, w);
+          };
+        } else {   // the first `count` of them, through a kept buffer (no allocation per call)
+          events.evaluate = [&engine, count, all = Eigen::VectorXd()](double t, const Eigen::VectorXd& y,
+                                                                      Eigen::VectorXd& w) mutable {
+            engine.witnesses(t, y, all);
+            w = all.head(count);
+          };
+        }
       }
       stats = solver::integrateDopri5(f, result.initial_state, grid, ao, breakpoints, observer, step_observer,
                                       events);
