@@ -175,3 +175,28 @@ TEST(Cli, EventLocationIsTheDefaultAndCanBeSwitchedOff) {
 }
 
 }  // namespace
+
+namespace {
+
+/// --locate-stick-slip reaches the integrator (summary.json run.stick_slip_location, and more
+/// events located: the friction_wedge bristles' branch switches, docs/numerics.md "Event location");
+/// off by default.
+TEST(Cli, LocateStickSlipFlagLocatesTheBristleSwitches) {
+  const auto dir = std::filesystem::temp_directory_path() / ("railcar_cli_stick_slip_" + std::to_string(::getpid()));
+  auto runWith = [&](const std::string& flag) {
+    const Result r = run("run --engine closedform --damping friction_wedge --duration-s 1 --quiet " + flag + " --out " +
+                         dir.string());
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    std::ifstream f(dir / "summary.json");
+    const nlohmann::json j = nlohmann::json::parse(f)["run"];
+    std::filesystem::remove_all(dir);
+    return std::make_pair(j["stick_slip_location"].get<bool>(), j["events"].get<long>());
+  };
+  const auto [off, events_off] = runWith("");
+  const auto [on, events_on] = runWith("--locate-stick-slip");
+  EXPECT_FALSE(off);
+  EXPECT_TRUE(on);
+  EXPECT_GT(events_on, events_off);   // the bristle switches come on top of the clearances'
+}
+
+}  // namespace
