@@ -10,7 +10,7 @@ int main(int argc, char** argv) {
   // Keep freed heap memory for the next case of a sweep or suite instead of giving it back to the
   // system and faulting it in again: each case's time series are a few MB, allocated and freed
   // per case. 81-speed rocking sweep, --jobs 1: 139,627 minor page faults and 0.86 s of system
-  // time without, 2,626 and 0.02 s with; wall 6.05 -> 4.50 s; peak memory 22 -> 24 MB
+  // time without, 2,626 and 0.02 s with; wall 6.05 -> 4.45 s; peak memory 22 -> 24 MB
   // (docs/performance.md "Where issue 16 stands after the third pass"). glibc only; the library
   // leaves the allocator of its host program (Python) alone.
   mallopt(M_TRIM_THRESHOLD, 1 << 30);

@@ -3,6 +3,7 @@
 // the same track delayed by its axle position; rates are the analytic slope x speed.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -69,7 +70,7 @@ void expectBitIdentical(const RailInputs& a, const RailInputs& b, double t) {
 /// which grows with t) times S (inputs) and S omega (rates). Rates may take the other side's sign only
 /// where |sin| is itself round-off (a cusp hit exactly).
 void expectRoundOffClose(const RailInputs& a, const RailInputs& b, double S, double omega, double t) {
-  const double ulps = 8.0 * 2.2e-16 * std::max(1.0, omega * t);
+  const double ulps = 8.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, omega * t);
   const double tol_v = ulps * S, tol_rate = ulps * S * omega;
   for (int i = 0; i < 8; ++i) {
     EXPECT_NEAR(a.v[i], b.v[i], tol_v) << "V" << i + 1 << " t=" << t;
