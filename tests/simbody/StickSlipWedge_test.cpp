@@ -222,7 +222,10 @@ TEST(StickSlipWedgeModel, EnergyBalanceHoldsInRocking) {
 /// through geometry, for every damping model: centre plate and wheels 12-16% here, as with
 /// Coulomb wedges, docs/crosscheck.md). Measured ratios simbody / corrected: roll 0.9993, lateral
 /// 0.9993, centre plate 1.0019, wheels 0.9978, bolster lateral 0.972, freight lateral 0.9953; the
-/// Coulomb wedges' 0.9991-1.0008 (bolster lateral 0.993). Bounds about twice those.
+/// Coulomb wedges' 0.9991-1.0008 (bolster lateral 0.993). Bounds about twice those: a regression
+/// guard, set from the measurement. The bolster lateral gap is one brief gib contact that starts
+/// 4 ms earlier in the closed form (the trucks' lateral positions differ by 1% before it), the same
+/// at rtol 1e-8 (docs/damping.md D7 "The engines' bolster lateral gap").
 TEST(StickSlipWedgeModel, ClosedFormAndSimbodyAgreeInShortRocking) {
   auto f = test_support::loadShipped("rocking");
   f.scenario.duration_s = 4.0;
