@@ -261,8 +261,6 @@ void CompiledModel::build(const VehicleParameters& v, const Scenario& scenario, 
   for (Deflection& d : rows_)
     if (!d.angular) {
       d.pair.g_free = pairKinematics(d.pair, P).g;
-      d.point_a = pointIndex(d.pair.a, d.pair.pa);
-      d.point_b = pointIndex(d.pair.b, d.pair.pb);
       if (d.pair.d != kGround) {
         auto same = [&d](const BodyPoint& e) { return e.body == d.pair.d && e.p == d.pair.dir; };
         auto it = std::find_if(directions_.begin(), directions_.end(), same);
@@ -270,7 +268,7 @@ void CompiledModel::build(const VehicleParameters& v, const Scenario& scenario, 
         if (it == directions_.end()) directions_.push_back({d.pair.d, d.pair.dir});
       }
     }
-
+  buildPointTable();
   for (int r = 0; r < static_cast<int>(rows_.size()); ++r)
     if (switchesAtZeroDeflection(rows_[r].name, v)) {
       // witnesses() measures point pairs with vertical inputs only
@@ -289,14 +287,94 @@ void CompiledModel::build(const VehicleParameters& v, const Scenario& scenario, 
       src.a = deflectionIndex(name);
     }
   }
+  buildPlan();
 }
 
-int CompiledModel::pointIndex(int body, const Eigen::Vector3d& p) {
-  for (int i = 0; i < static_cast<int>(points_.size()); ++i)
-    if (points_[i].body == body && points_[i].p == p) return i;
-  RAILCAR_CHECK(static_cast<int>(points_.size()) < kMaxPoints, "compiled", "too many element points");
-  points_.push_back({body, p});
-  return static_cast<int>(points_.size()) - 1;
+void CompiledModel::buildPointTable() {
+  // the distinct points of the point-pair rows, grouped by body (the ground's last), so that
+  // pointKinematics runs over each body's points with its pose at hand
+  points_.clear();
+  for (int body = 0; body <= kNB; ++body) {
+    points_begin_[body] = static_cast<int>(points_.size());
+    const int key = body == kNB ? kGround : body;
+    for (Deflection& d : rows_) {
+      if (d.angular) continue;
+      for (int end = 0; end < 2; ++end) {
+        const int b = end == 0 ? d.pair.a : d.pair.b;
+        const Vector3d& p = end == 0 ? d.pair.pa : d.pair.pb;
+        if (b != key) continue;
+        int i = points_begin_[body];
+        while (i < static_cast<int>(points_.size()) && points_[i].p != p) ++i;
+        if (i == static_cast<int>(points_.size())) {
+          RAILCAR_CHECK(i < kMaxPoints, "compiled", "too many element points");
+          points_.push_back({b, p});
+          for (int c = 0; c < 3; ++c) point_local_[c][i] = p[c];
+        }
+        (end == 0 ? d.point_a : d.point_b) = i;
+      }
+    }
+  }
+  points_begin_[kNB + 1] = static_cast<int>(points_.size());
+}
+
+void CompiledModel::buildPlan() {
+  // evaluate()'s rows by kind, with their laws and force groups (rows_ keeps the names and order)
+  axis_rows_.clear();
+  direction_rows_.clear();
+  angular_rows_.clear();
+  std::vector<WitnessSlot> slot_of_row(rows_.size());
+  auto body = [](int b) { return b == kGround ? kSink : b; };
+  for (int r = 0; r < static_cast<int>(rows_.size()); ++r) {
+    const Deflection& d = rows_[r];
+    const RowLaw law{d.k, d.c, d.f0, d.switching, d.spring_on, d.damper_on};
+    if (d.angular) {
+      angular_rows_.push_back(r);
+      continue;
+    }
+    if (d.pair.d == kGround) {
+      AxisRow e;
+      int nonzero = 0;
+      for (int c = 0; c < 3; ++c)
+        if (d.pair.dir[c] != 0.0) {
+          e.axis = c;
+          ++nonzero;
+        }
+      RAILCAR_CHECK(nonzero == 1 && std::fabs(d.pair.dir[e.axis]) == 1.0, "compiled",
+                    "a ground-fixed direction is not a coordinate axis: " + d.name);
+      e.row = r;
+      e.k1 = (e.axis + 1) % 3;
+      e.k2 = (e.axis + 2) % 3;
+      e.sign = d.pair.dir[e.axis];
+      e.a = body(d.pair.a);
+      e.b = body(d.pair.b);
+      e.pa = d.point_a;
+      e.pb = d.point_b;
+      e.input = d.input >= 0 ? d.input : kNoInput;
+      e.input_sign = d.input_sign;
+      e.offset = d.offset;
+      e.g_free = d.pair.g_free;
+      e.law = law;
+      slot_of_row[r] = {true, static_cast<int>(axis_rows_.size())};
+      axis_rows_.push_back(e);
+    } else {
+      RAILCAR_CHECK(d.input < 0, "compiled", "a rail input on a body-fixed direction: " + d.name);
+      DirectionRow e;
+      e.row = r;
+      e.a = body(d.pair.a);
+      e.b = body(d.pair.b);
+      e.d = d.pair.d;
+      e.pa = d.point_a;
+      e.pb = d.point_b;
+      e.dir = d.direction;
+      e.offset = d.offset;
+      e.g_free = d.pair.g_free;
+      e.law = law;
+      slot_of_row[r] = {false, static_cast<int>(direction_rows_.size())};
+      direction_rows_.push_back(e);
+    }
+  }
+  witness_slots_.clear();
+  for (int r : witness_rows_) witness_slots_.push_back(slot_of_row[r]);
 }
 
 int CompiledModel::deflectionIndex(const std::string& name) const {
@@ -358,33 +436,95 @@ CompiledModel::PairKinematics CompiledModel::pairKinematics(const PointPair& pp,
   return k;
 }
 
-void CompiledModel::pointKinematics(const Poses& P, bool velocities, PointKinematics& K) const {
-  // as pairKinematics: x = p_B + R_B p, v = v_B + w_B x (R_B p); ground points stand still
-  for (int i = 0; i < static_cast<int>(points_.size()); ++i) {
-    const BodyPoint& bp = points_[i];
-    if (bp.body == kGround) {
-      K.x[i] = bp.p;
-      K.v[i].setZero();
-      K.arm[i].setZero();
-      continue;
+template <bool Velocities>
+void CompiledModel::pointKinematics(const Poses& P, PointKinematics& K) const {
+  // as pairKinematics: arm = R_B p, x = p_B + arm, v = v_B + w_B x arm, body by body; ground points
+  // stand still
+  for (int b = 0; b < kNB; ++b) {
+    const double* R = P.kin[b].R;   // row-major
+    const double* p = P.kin[b].p;
+    const double v0 = P.v[b][0], v1 = P.v[b][1], v2 = P.v[b][2];
+    const double w0 = P.w[b][0], w1 = P.w[b][1], w2 = P.w[b][2];
+    for (int i = points_begin_[b]; i < points_begin_[b + 1]; ++i) {
+      const double l0 = point_local_[0][i], l1 = point_local_[1][i], l2 = point_local_[2][i];
+      const double a0 = R[0] * l0 + R[1] * l1 + R[2] * l2;
+      const double a1 = R[3] * l0 + R[4] * l1 + R[5] * l2;
+      const double a2 = R[6] * l0 + R[7] * l1 + R[8] * l2;
+      K.arm[0][i] = a0;
+      K.arm[1][i] = a1;
+      K.arm[2][i] = a2;
+      K.x[0][i] = p[0] + a0;
+      K.x[1][i] = p[1] + a1;
+      K.x[2][i] = p[2] + a2;
+      if constexpr (Velocities) {
+        K.v[0][i] = v0 + (w1 * a2 - w2 * a1);
+        K.v[1][i] = v1 + (w2 * a0 - w0 * a2);
+        K.v[2][i] = v2 + (w0 * a1 - w1 * a0);
+      }
     }
-    K.arm[i] = P.R[bp.body] * bp.p;
-    K.x[i] = P.p[bp.body] + K.arm[i];
-    if (velocities) K.v[i] = P.v[bp.body] + P.w[bp.body].cross(K.arm[i]);
   }
+  for (int i = points_begin_[kNB]; i < points_begin_[kNB + 1]; ++i)
+    for (int c = 0; c < 3; ++c) {
+      K.x[c][i] = point_local_[c][i];
+      K.v[c][i] = 0.0;
+      K.arm[c][i] = 0.0;
+    }
   for (int i = 0; i < static_cast<int>(directions_.size()); ++i) {
     const BodyPoint& e = directions_[i];
     K.dir[i] = P.R[e.body] * e.p;
-    if (velocities) K.w_x_dir[i] = P.w[e.body].cross(K.dir[i]);
+    if constexpr (Velocities) K.w_x_dir[i] = P.w[e.body].cross(K.dir[i]);
   }
 }
 
-inline double CompiledModel::pointPairDeflection(const Deflection& d, const PointKinematics& K,
-                                                 Vector3d& dir, Vector3d& r) const {
-  dir = d.direction < 0 ? d.pair.dir : K.dir[d.direction];
-  r = K.x[d.point_b] - K.x[d.point_a];
-  return d.offset + (dir.dot(r) - d.pair.g_free);
+inline double CompiledModel::axisDeflection(const AxisRow& e, const PointKinematics& K) {
+  // g = d . (pB - pA) - g_free + offset with d = sign e_axis
+  return e.offset + (e.sign * (K.x[e.axis][e.pb] - K.x[e.axis][e.pa]) - e.g_free);
 }
+
+inline double CompiledModel::directionDeflection(const DirectionRow& e, const PointKinematics& K, double (&r)[3]) {
+  const Vector3d& d = K.dir[e.dir];
+  for (int c = 0; c < 3; ++c) r[c] = K.x[c][e.pb] - K.x[c][e.pa];
+  return e.offset + ((d[0] * r[0] + d[1] * r[1] + d[2] * r[2]) - e.g_free);
+}
+
+void CompiledModel::inputTable(const RailInputs& in, bool frozen, double (&w)[kNoInput + 1],
+                               double (&wdot)[kNoInput + 1]) {
+  for (int i = 0; i < 8; ++i) {
+    w[i] = in.v[i];
+    wdot[i] = in.v_dot[i];
+    w[8 + i] = in.r[i];
+    wdot[8 + i] = in.r_dot[i];
+  }
+  w[kInputCoupler] = in.coupler_in;
+  wdot[kInputCoupler] = in.coupler_dot_in_per_s;
+  w[kNoInput] = wdot[kNoInput] = 0.0;
+  if (frozen)
+    for (double& x : wdot) x = 0.0;
+}
+
+namespace {
+/// Row r's law at (g, gdot) with its force groups: records the row's report in `ev`, adds its
+/// dissipated and input power, returns the force F along d (spring and damper as switched on).
+template <typename Law>
+inline double applyLaw(const Law& L, int r, double g, double gdot, double wdot, double veps, Evaluation& ev,
+                       double& P_diss, double& P_in) {
+  ev.g[r] = g;
+  ev.gdot[r] = gdot;
+  ev.g_input_rate[r] = -wdot;
+  const bool engaged = !L.switching || g < 0.0;
+  ev.engaged[r] = engaged;
+  const double Fs = engaged ? L.k * g : 0.0;
+  const double Fd = L.c * gdot + (L.f0 != 0.0 ? L.f0 * std::tanh(gdot / veps) : 0.0);
+  ev.spring_force[r] = Fs;
+  ev.damper_force[r] = Fd;
+  // the audit's force groups switch an element's forces and its reports' sums
+  const double Fd_on = L.damper_on ? Fd : 0.0;
+  const double F = (L.spring_on ? Fs : 0.0) + Fd_on;
+  P_diss += Fd_on * gdot;
+  P_in += F * -wdot;
+  return F;
+}
+}  // namespace
 
 // ------------------------------------------------------------------ dynamics
 
@@ -394,93 +534,91 @@ void CompiledModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& 
   ++evaluations_;
   ev.q = q.head<kN>();
   ev.qd = qd.head<kN>();
-  const RailInputs in = frozen ? *frozen : track_.at(t);
+  double w_in[kNoInput + 1], wdot_in[kNoInput + 1];
+  inputTable(frozen ? *frozen : track_.at(t), frozen != nullptr, w_in, wdot_in);
   Poses P;
   poses(ev.q, ev.qd, P);
-
-  // spatial forces on the bodies (ground frame; torques about the CGs, which are the body origins)
-  Vector3d f[kNB], tau[kNB];
   PointKinematics K;
-  pointKinematics(P, true, K);
-  double V = 0.0, P_diss = 0.0, P_in = 0.0;
+  pointKinematics<true>(P, K);
+
+  // spatial forces on the bodies (ground frame; torques about the CGs, which are the body origins);
+  // index kSink collects the ground's, dropped
+  double f[kNB + 1][3], tau[kNB + 1][3];
+  for (int b = 0; b <= kNB; ++b)
+    for (int c = 0; c < 3; ++c) f[b][c] = tau[b][c] = 0.0;
   for (int b = 0; b < kNB; ++b) {
-    f[b] = gravity_on_ ? Vector3d(0, 0, -bodies_[b].mass * gravity_in_per_s2_) : Vector3d::Zero();
-    tau[b].setZero();
-    V += bodies_[b].weight_lb * (P.p[b][2] - bodies_[b].cg_z_free_in);
+    if (gravity_on_) f[b][2] = -bodies_[b].mass * gravity_in_per_s2_;
+    ev.cg_z[b] = P.p[b][2];
   }
-  for (int r = 0; r < static_cast<int>(rows_.size()); ++r) {
-    const Deflection& d = rows_[r];
-    const bool spring_on = d.spring_on, damper_on = d.damper_on;
-    double g = 0.0, gdot = 0.0;
-    Vector3d dir = Vector3d::Zero(), r_ab = Vector3d::Zero();   // point pairs: direction d, separation pB - pA
-    Vector3d n_T = Vector3d::Zero();   // angular springs: dg/dw_rel in the truck frame
-    if (d.angular) {
-      // theta = body-fixed X-Y-Z angles of R_TB (Simbody's convertRotationToBodyFixedXYZ); the
-      // spring needs theta_c and row c of N(theta), thetadot = N w_rel (calcNForBodyXYZInParentFrame):
-      //   row 0: (1, s0 s1 / c1, -c0 s1 / c1),  row 2: (0, -s0 / c1, c0 / c1)
-      const Matrix3d& R_GT = P.R[d.pair.a];
-      const Matrix3d R_TB = R_GT.transpose() * P.R[d.pair.b];
-      const double s1 = R_TB(0, 2), c1 = std::sqrt(R_TB(0, 0) * R_TB(0, 0) + R_TB(0, 1) * R_TB(0, 1));
-      const double s0 = -R_TB(1, 2) / c1, c0 = R_TB(2, 2) / c1;
-      if (d.angle_axis == 0) {   // pitch: g = theta_X
-        g = std::atan2(-R_TB(1, 2), R_TB(2, 2));
-        n_T = Vector3d(1.0, s0 * s1 / c1, -c0 * s1 / c1);
-      } else {                   // yaw: g = -theta_Z
-        g = -std::atan2(-R_TB(0, 1), R_TB(0, 0));
-        n_T = -Vector3d(0.0, -s0 / c1, c0 / c1);
-      }
-      gdot = n_T.dot(R_GT.transpose() * (P.w[d.pair.b] - P.w[d.pair.a]));
-    } else {   // pairKinematics on the shared points: gdot = d . (vB - vA) + (w_D x d) . r
-      g = pointPairDeflection(d, K, dir, r_ab);
-      gdot = dir.dot(K.v[d.point_b] - K.v[d.point_a]);
-      if (d.direction >= 0) gdot += K.w_x_dir[d.direction].dot(r_ab);
-    }
-    double w = 0.0, wdot = 0.0;   // the input's displacement along d and its rate
-    if (d.input >= 0) {
-      if (d.input < 8) {
-        w = in.v[d.input];
-        wdot = in.v_dot[d.input];
-      } else if (d.input < 16) {
-        w = d.input_sign * in.r[d.input - 8];
-        wdot = d.input_sign * in.r_dot[d.input - 8];
-      } else {
-        w = in.coupler_in;
-        wdot = in.coupler_dot_in_per_s;
-      }
-      if (frozen) wdot = 0.0;
-      g -= w;
-      gdot -= wdot;
-    }
-    ev.g[r] = g;
-    ev.gdot[r] = gdot;
-    ev.g_input_rate[r] = -wdot;
-    ev.engaged[r] = !d.switching || g < 0.0;
-    ev.spring_force[r] = ev.engaged[r] ? d.k * g : 0.0;
-    ev.damper_force[r] = d.c * gdot + (d.f0 != 0.0 ? d.f0 * std::tanh(gdot / veps_) : 0.0);
-    // the audit's force groups switch an element's forces and its reports' sums
-    const double Fs = spring_on ? ev.spring_force[r] : 0.0, Fd = damper_on ? ev.damper_force[r] : 0.0;
-    if (spring_on && ev.engaged[r]) V += 0.5 * d.k * g * g;
-    const double F = Fs + Fd;
-    P_diss += Fd * gdot;
-    P_in += F * ev.g_input_rate[r];
+  double P_diss = 0.0, P_in = 0.0;
+  for (const AxisRow& e : axis_rows_) {
+    // d = sign e_k: g, gdot one component; the force -F d at pB and F d at pA, their moments about
+    // the CGs arm x (f e_k) in the other two components
+    const int k = e.axis;
+    const double wdot = e.input_sign * wdot_in[e.input];
+    const double g = axisDeflection(e, K) - e.input_sign * w_in[e.input];
+    const double gdot = e.sign * (K.v[k][e.pb] - K.v[k][e.pa]) - wdot;
+    const double F = applyLaw(e.law, e.row, g, gdot, wdot, veps_, ev, P_diss, P_in);
     if (F == 0.0) continue;
-    if (d.angular) {   // tau_B = -M R_GT n_T on the bolster, the opposite on the truck
-      const Vector3d tB = -F * (P.R[d.pair.a] * n_T);
-      tau[d.pair.b] += tB;
-      tau[d.pair.a] -= tB;
-      continue;
+    const double fk = -F * e.sign;
+    f[e.b][k] += fk;
+    tau[e.b][e.k1] += K.arm[e.k2][e.pb] * fk;
+    tau[e.b][e.k2] -= K.arm[e.k1][e.pb] * fk;
+    f[e.a][k] -= fk;
+    tau[e.a][e.k1] -= K.arm[e.k2][e.pa] * fk;
+    tau[e.a][e.k2] += K.arm[e.k1][e.pa] * fk;
+  }
+  for (const DirectionRow& e : direction_rows_) {
+    // PointPair::apply: -F d at pB, +F d at pA, the couple -F d x r on D (d turns with D);
+    // gdot = d . (vB - vA) + (w_D x d) . r
+    double r[3];
+    const double g = directionDeflection(e, K, r);
+    const Vector3d& d = K.dir[e.dir];
+    const Vector3d& wd = K.w_x_dir[e.dir];
+    const double gdot = (d[0] * (K.v[0][e.pb] - K.v[0][e.pa]) + d[1] * (K.v[1][e.pb] - K.v[1][e.pa]) +
+                         d[2] * (K.v[2][e.pb] - K.v[2][e.pa])) +
+                        (wd[0] * r[0] + wd[1] * r[1] + wd[2] * r[2]);
+    const double F = applyLaw(e.law, e.row, g, gdot, 0.0, veps_, ev, P_diss, P_in);
+    if (F == 0.0) continue;
+    const double fB[3] = {-F * d[0], -F * d[1], -F * d[2]};
+    const double* aB[3] = {&K.arm[0][e.pb], &K.arm[1][e.pb], &K.arm[2][e.pb]};
+    const double* aA[3] = {&K.arm[0][e.pa], &K.arm[1][e.pa], &K.arm[2][e.pa]};
+    for (int c = 0; c < 3; ++c) {
+      const int c1 = (c + 1) % 3, c2 = (c + 2) % 3;
+      f[e.b][c] += fB[c];
+      tau[e.b][c] += *aB[c1] * fB[c2] - *aB[c2] * fB[c1];
+      f[e.a][c] -= fB[c];
+      tau[e.a][c] -= *aA[c1] * fB[c2] - *aA[c2] * fB[c1];
+      tau[e.d][c] += -F * (d[c1] * r[c2] - d[c2] * r[c1]);
     }
-    // PointPair::apply: -F d at pB, +F d at pA, the couple -F d x r on D when d turns with D
-    const Vector3d fB = -F * dir;
-    if (d.pair.b != kGround) {
-      f[d.pair.b] += fB;
-      tau[d.pair.b] += K.arm[d.point_b].cross(fB);
+  }
+  for (int row : angular_rows_) {
+    const Deflection& d = rows_[row];
+    // theta = body-fixed X-Y-Z angles of R_TB (Simbody's convertRotationToBodyFixedXYZ); the
+    // spring needs theta_c and row c of N(theta), thetadot = N w_rel (calcNForBodyXYZInParentFrame):
+    //   row 0: (1, s0 s1 / c1, -c0 s1 / c1),  row 2: (0, -s0 / c1, c0 / c1)
+    const Matrix3d& R_GT = P.R[d.pair.a];
+    const Matrix3d R_TB = R_GT.transpose() * P.R[d.pair.b];
+    const double s1 = R_TB(0, 2), c1 = std::sqrt(R_TB(0, 0) * R_TB(0, 0) + R_TB(0, 1) * R_TB(0, 1));
+    const double s0 = -R_TB(1, 2) / c1, c0 = R_TB(2, 2) / c1;
+    double g = 0.0;
+    Vector3d n_T;   // dg/dw_rel in the truck frame
+    if (d.angle_axis == 0) {   // pitch: g = theta_X
+      g = std::atan2(-R_TB(1, 2), R_TB(2, 2));
+      n_T = Vector3d(1.0, s0 * s1 / c1, -c0 * s1 / c1);
+    } else {                   // yaw: g = -theta_Z
+      g = -std::atan2(-R_TB(0, 1), R_TB(0, 0));
+      n_T = -Vector3d(0.0, -s0 / c1, c0 / c1);
     }
-    if (d.pair.a != kGround) {
-      f[d.pair.a] -= fB;
-      tau[d.pair.a] -= K.arm[d.point_a].cross(fB);
+    const double gdot = n_T.dot(R_GT.transpose() * (P.w[d.pair.b] - P.w[d.pair.a]));
+    const RowLaw law{d.k, d.c, d.f0, d.switching, d.spring_on, d.damper_on};
+    const double F = applyLaw(law, row, g, gdot, 0.0, veps_, ev, P_diss, P_in);
+    if (F == 0.0) continue;
+    const Vector3d tB = -F * (R_GT * n_T);   // tau_B = -M R_GT n_T on the bolster, the opposite on the truck
+    for (int c = 0; c < 3; ++c) {
+      tau[d.pair.b][c] += tB[c];
+      tau[d.pair.a][c] -= tB[c];
     }
-    if (d.pair.d != kGround) tau[d.pair.d] += -F * dir.cross(r_ab);
   }
 
   // Newton-Euler projected on the coordinates: M qdd = sum Jv^T (f - m av0) + Jw^T (tau - I aw0 - w x I w),
@@ -494,8 +632,9 @@ void CompiledModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& 
     const Body& body = bodies_[b];
     const Matrix3d I = P.R[b] * body.inertia.asDiagonal() * P.R[b].transpose();
     const Vector3d Iw = I * P.w[b];
-    const Vector3d fv = f[b] - body.mass * Vector3d(kin.av0[0], kin.av0[1], kin.av0[2]);
-    const Vector3d fw = tau[b] - I * Vector3d(kin.aw0[0], kin.aw0[1], kin.aw0[2]) - P.w[b].cross(Iw);
+    const Vector3d fv = Vector3d(f[b][0], f[b][1], f[b][2]) - body.mass * Vector3d(kin.av0[0], kin.av0[1], kin.av0[2]);
+    const Vector3d fw = Vector3d(tau[b][0], tau[b][1], tau[b][2]) - I * Vector3d(kin.aw0[0], kin.aw0[1], kin.aw0[2]) -
+                        P.w[b].cross(Iw);
     T += 0.5 * (body.mass * P.v[b].squaredNorm() + P.w[b].dot(Iw));
     blocks::BodyProjection<b> p{kin.Jv, kin.Jw, body.mass, {}, {fv[0], fv[1], fv[2]}, {fw[0], fw[1], fw[2]}, {}};
     for (int r = 0; r < 3; ++r)
@@ -525,7 +664,6 @@ void CompiledModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& 
     ev.car_R = P.R[Car];
   }
   ev.kinetic_energy_in_lb = T;
-  ev.potential_energy_in_lb = V;
   ev.dissipated_power_in_lb_per_s = P_diss;
   ev.input_power_in_lb_per_s = P_in;
 }
@@ -608,14 +746,29 @@ void CompiledModel::witnesses(double t, const Eigen::VectorXd& y, Eigen::VectorX
   const Vec q = y.head<kN>(), zero = Vec::Zero();
   poses(q, zero, P);
   PointKinematics K;
-  pointKinematics(P, false, K);
-  const RailInputs in = track_.at(t);
+  pointKinematics<false>(P, K);
+  double w_in[kNoInput + 1], wdot_in[kNoInput + 1];
+  inputTable(track_.at(t), false, w_in, wdot_in);
   w.resize(numWitnesses());
   for (int i = 0; i < numWitnesses(); ++i) {
-    const Deflection& d = rows_[witness_rows_[i]];
-    Vector3d dir, r;
-    w[i] = pointPairDeflection(d, K, dir, r) - (d.input >= 0 ? in.v[d.input] : 0.0);
+    const WitnessSlot& s = witness_slots_[i];
+    if (s.axis) {
+      const AxisRow& e = axis_rows_[s.index];
+      w[i] = axisDeflection(e, K) - e.input_sign * w_in[e.input];
+    } else {
+      double r[3];
+      w[i] = directionDeflection(direction_rows_[s.index], K, r);
+    }
   }
+}
+
+double CompiledModel::potentialEnergy(const Evaluation& ev) const {
+  // gravity's from the free CG heights, then the engaged springs' 1/2 k g^2 in row order
+  double V = 0.0;
+  for (int b = 0; b < kNB; ++b) V += bodies_[b].weight_lb * (ev.cg_z[b] - bodies_[b].cg_z_free_in);
+  for (int r = 0; r < static_cast<int>(rows_.size()); ++r)
+    if (rows_[r].spring_on && ev.engaged[r]) V += 0.5 * rows_[r].k * ev.g[r] * ev.g[r];
+  return V;
 }
 
 void CompiledModel::setForceGroupEnabled(const std::string& name, bool enabled) {
@@ -639,6 +792,7 @@ void CompiledModel::setForceGroupEnabled(const std::string& name, bool enabled) 
     d.spring_on = element_on_[d.element] != 0;
     d.damper_on = element_on_[d.damper_element >= 0 ? d.damper_element : d.element] != 0;
   }
+  buildPlan();
 }
 
 void CompiledModel::channels(double t, const Eigen::VectorXd& y, std::vector<double>& out) {
@@ -662,7 +816,7 @@ void CompiledModel::channels(double t, const Eigen::VectorXd& y, std::vector<dou
     const Vector3d a = ev.car_a + ev.car_alpha.cross(r) + ev.car_w.cross(ev.car_w.cross(r));
     in.t5000_accel_in_per_s2[k] = k < 2 ? a[2] : -a[0];
   }
-  channels::assemblePaperStateChannels(in, ev.qdd.data(), ev.kinetic_energy_in_lb, ev.potential_energy_in_lb, y.data(),
+  channels::assemblePaperStateChannels(in, ev.qdd.data(), ev.kinetic_energy_in_lb, potentialEnergy(ev), y.data(),
                                        static_cast<std::size_t>(y.size()), freight_channels_, out);
 }
 

@@ -78,7 +78,8 @@ struct Evaluation {
   Eigen::Matrix<double, kN, 1> q, qd, qdd;
   std::array<double, kMaxRows> g{}, gdot{}, g_input_rate{}, spring_force{}, damper_force{};
   std::array<bool, kMaxRows> engaged{};
-  double kinetic_energy_in_lb = 0.0, potential_energy_in_lb = 0.0;
+  double kinetic_energy_in_lb = 0.0;
+  std::array<double, kNB> cg_z{};   // the bodies' CG heights (the potential energy, potentialEnergy())
   double dissipated_power_in_lb_per_s = 0.0, input_power_in_lb_per_s = 0.0;
   // the car body's acceleration state (channels): CG acceleration and angular acceleration, ground
   Eigen::Vector3d car_w = Eigen::Vector3d::Zero(), car_alpha = Eigen::Vector3d::Zero(),
@@ -114,6 +115,9 @@ class CompiledModel : public Engine {
   /// M(q) in the paper's coordinates (tests: against Simbody's).
   Eigen::Matrix<double, kN, kN> massMatrix(const Eigen::Ref<const Eigen::VectorXd>& q) const;
 
+  /// Gravity's and the engaged springs' potential energy at an evaluation (the channels' only).
+  double potentialEnergy(const Evaluation& ev) const;
+
   const std::vector<Deflection>& deflections() const { return rows_; }
   const std::vector<std::string>& elementNames() const { return element_names_; }
   int deflectionIndex(const std::string& name) const;   // throws for an unknown name
@@ -147,18 +151,59 @@ class CompiledModel : public Engine {
     Eigen::Vector3d p = Eigen::Vector3d::Zero();   // in the body's frame (ground: the ground point)
   };
   static constexpr int kMaxPoints = 2 * kMaxRows;
-  /// The points at the poses: position, velocity (if `velocities`), arm R p from the body's CG.
+  /// The points at the poses, by component (structure of arrays): position x, velocity v (if
+  /// `Velocities`), arm R p from the body's CG (ground points: x the point, v and arm zero).
   struct PointKinematics {
-    Eigen::Vector3d x[kMaxPoints], v[kMaxPoints], arm[kMaxPoints];
+    double x[3][kMaxPoints], v[3][kMaxPoints], arm[3][kMaxPoints];
     Eigen::Vector3d dir[kMaxRows], w_x_dir[kMaxRows];   // body-fixed directions R_D d and w_D x (R_D d)
   };
-  void pointKinematics(const Poses& P, bool velocities, PointKinematics& K) const;
-  /// g (offset included, input not), the direction d and the separation pB - pA of point-pair row `d`.
-  double pointPairDeflection(const Deflection& d, const PointKinematics& K, Eigen::Vector3d& dir,
-                             Eigen::Vector3d& r) const;
-  int pointIndex(int body, const Eigen::Vector3d& p);
+  template <bool Velocities>
+  void pointKinematics(const Poses& P, PointKinematics& K) const;
+  void buildPointTable();
+  /// The points, grouped by body (points_begin_[b] .. points_begin_[b + 1], the ground's last, at
+  /// kNB), their coordinates in the body's frame by component.
   std::vector<BodyPoint> points_;
+  int points_begin_[kNB + 2] = {};
+  double point_local_[3][kMaxPoints] = {};
   std::vector<BodyPoint> directions_;   // the distinct body-fixed directions (body, d in its frame)
+
+  /// The rows as evaluate() loops over them, by kind (built from rows_ by buildPlan(), again when
+  /// a force group switches). Bodies are 0..kNB-1 or kSink (the ground: its forces are dropped).
+  static constexpr int kSink = kNB;
+  static constexpr int kNoInput = 17;   // the input table's zero entry (0..7 v, 8..15 r, 16 coupler)
+  struct RowLaw {
+    double k = 0.0, c = 0.0, f0 = 0.0;
+    bool switching = false, spring_on = true, damper_on = true;
+  };
+  /// A point pair along a ground axis, d = sign e_axis (center plates, side bearings, lateral
+  /// springs, gibs, track springs, coupler): g and gdot are one component of pB - pA, vB - vA.
+  struct AxisRow {
+    int row = 0, axis = 0, k1 = 1, k2 = 2;   // k1, k2: the other components, (axis + 1, axis + 2) mod 3
+    double sign = 1.0;
+    int a = kSink, b = kSink, pa = 0, pb = 0;
+    int input = kNoInput;
+    double input_sign = 1.0, offset = 0.0, g_free = 0.0;
+    RowLaw law;
+  };
+  /// A point pair along a body-fixed direction (spring groups, bottoming, freight cushion).
+  struct DirectionRow {
+    int row = 0, a = kSink, b = kSink, d = 0, pa = 0, pb = 0, dir = 0;
+    double offset = 0.0, g_free = 0.0;
+    RowLaw law;
+  };
+  std::vector<AxisRow> axis_rows_;
+  std::vector<DirectionRow> direction_rows_;
+  std::vector<int> angular_rows_;
+  struct WitnessSlot {
+    bool axis = true;
+    int index = 0;   // into axis_rows_ or direction_rows_
+  };
+  std::vector<WitnessSlot> witness_slots_;
+  void buildPlan();
+  static double axisDeflection(const AxisRow& e, const PointKinematics& K);
+  static double directionDeflection(const DirectionRow& e, const PointKinematics& K, double (&r)[3]);
+  /// The rail inputs by input index (kNoInput: 0), their rates zero if `frozen`.
+  static void inputTable(const RailInputs& in, bool frozen, double (&w)[kNoInput + 1], double (&wdot)[kNoInput + 1]);
   void build(const VehicleParameters& v, const Scenario& scenario, DampingModel damping);
   int addElement(const std::string& name);
   Deflection& addRow(int element, const std::string& name, const PointPair& pair);
