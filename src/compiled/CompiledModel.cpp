@@ -354,7 +354,6 @@ void CompiledModel::buildPlan() {
       e.offset = d.offset;
       e.g_free = d.pair.g_free;
       e.law = law;
-      slot_of_row[r] = {true, static_cast<int>(axis_rows_.size())};
       axis_rows_.push_back(e);
     } else {
       RAILCAR_CHECK(d.input < 0, "compiled", "a rail input on a body-fixed direction: " + d.name);
@@ -369,10 +368,24 @@ void CompiledModel::buildPlan() {
       e.offset = d.offset;
       e.g_free = d.pair.g_free;
       e.law = law;
-      slot_of_row[r] = {false, static_cast<int>(direction_rows_.size())};
       direction_rows_.push_back(e);
     }
   }
+  // sort by class (stable: row order within a class), then the witnesses' slots
+  auto sortByClass = [](auto& rows, int (&begin)[kClasses + 1], auto classOf) {
+    std::stable_sort(rows.begin(), rows.end(), [&](const auto& x, const auto& y) { return classOf(x) < classOf(y); });
+    int i = 0;
+    for (int c = 0; c <= kClasses; ++c) {
+      while (i < static_cast<int>(rows.size()) && classOf(rows[i]) < c) ++i;
+      begin[c] = i;
+    }
+  };
+  auto lawClass = [](const RowLaw& l) { return (l.switching ? 2 : 0) + (l.c != 0.0 || l.f0 != 0.0 ? 1 : 0); };
+  sortByClass(axis_rows_, axis_class_begin_,
+              [&](const AxisRow& e) { return (e.input != kNoInput ? 4 : 0) + lawClass(e.law); });
+  sortByClass(direction_rows_, direction_class_begin_, [&](const DirectionRow& e) { return lawClass(e.law); });
+  for (int i = 0; i < static_cast<int>(axis_rows_.size()); ++i) slot_of_row[axis_rows_[i].row] = {true, i};
+  for (int i = 0; i < static_cast<int>(direction_rows_.size()); ++i) slot_of_row[direction_rows_[i].row] = {false, i};
   witness_slots_.clear();
   for (int r : witness_rows_) witness_slots_.push_back(slot_of_row[r]);
 }
@@ -445,21 +458,36 @@ void CompiledModel::pointKinematics(const Poses& P, PointKinematics& K) const {
     const double* p = P.kin[b].p;
     const double v0 = P.v[b][0], v1 = P.v[b][1], v2 = P.v[b][2];
     const double w0 = P.w[b][0], w1 = P.w[b][1], w2 = P.w[b][2];
+    // (restrict: the point table and K do not overlap, so that the loop over points vectorizes)
+    const double* __restrict L0 = point_local_[0];
+    const double* __restrict L1 = point_local_[1];
+    const double* __restrict L2 = point_local_[2];
+    double* __restrict A0 = K.arm[0];
+    double* __restrict A1 = K.arm[1];
+    double* __restrict A2 = K.arm[2];
+    double* __restrict X0 = K.x[0];
+    double* __restrict X1 = K.x[1];
+    double* __restrict X2 = K.x[2];
+    double* __restrict V0 = K.v[0];
+    double* __restrict V1 = K.v[1];
+    double* __restrict V2 = K.v[2];
+    const double R0 = R[0], R1 = R[1], R2 = R[2], R3 = R[3], R4 = R[4], R5 = R[5], R6 = R[6], R7 = R[7], R8 = R[8];
+    const double p0 = p[0], p1 = p[1], p2 = p[2];
     for (int i = points_begin_[b]; i < points_begin_[b + 1]; ++i) {
-      const double l0 = point_local_[0][i], l1 = point_local_[1][i], l2 = point_local_[2][i];
-      const double a0 = R[0] * l0 + R[1] * l1 + R[2] * l2;
-      const double a1 = R[3] * l0 + R[4] * l1 + R[5] * l2;
-      const double a2 = R[6] * l0 + R[7] * l1 + R[8] * l2;
-      K.arm[0][i] = a0;
-      K.arm[1][i] = a1;
-      K.arm[2][i] = a2;
-      K.x[0][i] = p[0] + a0;
-      K.x[1][i] = p[1] + a1;
-      K.x[2][i] = p[2] + a2;
+      const double l0 = L0[i], l1 = L1[i], l2 = L2[i];
+      const double a0 = R0 * l0 + R1 * l1 + R2 * l2;
+      const double a1 = R3 * l0 + R4 * l1 + R5 * l2;
+      const double a2 = R6 * l0 + R7 * l1 + R8 * l2;
+      A0[i] = a0;
+      A1[i] = a1;
+      A2[i] = a2;
+      X0[i] = p0 + a0;
+      X1[i] = p1 + a1;
+      X2[i] = p2 + a2;
       if constexpr (Velocities) {
-        K.v[0][i] = v0 + (w1 * a2 - w2 * a1);
-        K.v[1][i] = v1 + (w2 * a0 - w0 * a2);
-        K.v[2][i] = v2 + (w0 * a1 - w1 * a0);
+        V0[i] = v0 + (w1 * a2 - w2 * a1);
+        V1[i] = v1 + (w2 * a0 - w0 * a2);
+        V2[i] = v2 + (w0 * a1 - w1 * a0);
       }
     }
   }
@@ -474,17 +502,6 @@ void CompiledModel::pointKinematics(const Poses& P, PointKinematics& K) const {
     K.dir[i] = P.R[e.body] * e.p;
     if constexpr (Velocities) K.w_x_dir[i] = P.w[e.body].cross(K.dir[i]);
   }
-}
-
-inline double CompiledModel::axisDeflection(const AxisRow& e, const PointKinematics& K) {
-  // g = d . (pB - pA) - g_free + offset with d = sign e_axis
-  return e.offset + (e.sign * (K.x[e.axis][e.pb] - K.x[e.axis][e.pa]) - e.g_free);
-}
-
-inline double CompiledModel::directionDeflection(const DirectionRow& e, const PointKinematics& K, double (&r)[3]) {
-  const Vector3d& d = K.dir[e.dir];
-  for (int c = 0; c < 3; ++c) r[c] = K.x[c][e.pb] - K.x[c][e.pa];
-  return e.offset + ((d[0] * r[0] + d[1] * r[1] + d[2] * r[2]) - e.g_free);
 }
 
 void CompiledModel::inputTable(const RailInputs& in, bool frozen, double (&w)[kNoInput + 1],
@@ -503,26 +520,110 @@ void CompiledModel::inputTable(const RailInputs& in, bool frozen, double (&w)[kN
 }
 
 namespace {
-/// Row r's law at (g, gdot) with its force groups: records the row's report in `ev`, adds its
-/// dissipated and input power, returns the force F along d (spring and damper as switched on).
-template <typename Law>
-inline double applyLaw(const Law& L, int r, double g, double gdot, double wdot, double veps, Evaluation& ev,
-                       double& P_diss, double& P_in) {
+/// g = d . (pB - pA) - g_free + offset of a ground-axis row (d = sign e_axis), without its input.
+template <typename Row, typename Points>
+inline double axisDeflection(const Row& e, const Points& K) {
+  return e.offset + (e.sign * (K.x[e.axis][e.pb] - K.x[e.axis][e.pa]) - e.g_free);
+}
+
+/// The same of a body-fixed-direction row, and its separation r = pB - pA.
+template <typename Row, typename Points>
+inline double directionDeflection(const Row& e, const Points& K, double (&r)[3]) {
+  const Vector3d& d = K.dir[e.dir];
+  for (int c = 0; c < 3; ++c) r[c] = K.x[c][e.pb] - K.x[c][e.pa];
+  return e.offset + ((d[0] * r[0] + d[1] * r[1] + d[2] * r[2]) - e.g_free);
+}
+
+/// The bodies' spatial forces (ground frame; torques about the CGs, which are the body origins;
+/// index kNB collects the ground's, dropped), the dissipated and the input power.
+struct Sums {
+  double f[kNB + 1][3], tau[kNB + 1][3];
+  double P_diss = 0.0, P_in = 0.0;
+};
+
+/// Row r's law at (g, gdot), its class (switching, damped) known at compile time: records g, gdot,
+/// the engagement and the spring force in `ev`, adds the dissipated power, returns the force F
+/// along d with the force groups (the audit's: they switch an element's forces and power).
+template <bool Switching, bool Damped, typename Law>
+inline double applyLaw(const Law& L, int r, double g, double gdot, double veps, Evaluation& ev, double& P_diss) {
   ev.g[r] = g;
   ev.gdot[r] = gdot;
-  ev.g_input_rate[r] = -wdot;
-  const bool engaged = !L.switching || g < 0.0;
+  const bool engaged = !Switching || g < 0.0;
   ev.engaged[r] = engaged;
   const double Fs = engaged ? L.k * g : 0.0;
-  const double Fd = L.c * gdot + (L.f0 != 0.0 ? L.f0 * std::tanh(gdot / veps) : 0.0);
   ev.spring_force[r] = Fs;
-  ev.damper_force[r] = Fd;
-  // the audit's force groups switch an element's forces and its reports' sums
-  const double Fd_on = L.damper_on ? Fd : 0.0;
-  const double F = (L.spring_on ? Fs : 0.0) + Fd_on;
-  P_diss += Fd_on * gdot;
-  P_in += F * -wdot;
+  double F = L.spring_on ? Fs : 0.0;
+  if constexpr (Damped) {
+    const double Fd = L.c * gdot + (L.f0 != 0.0 ? L.f0 * std::tanh(gdot / veps) : 0.0);
+    if (L.damper_on) {
+      F += Fd;
+      P_diss += Fd * gdot;
+    }
+  }
   return F;
+}
+
+/// Ground-axis rows of one class: d = sign e_k, so g and gdot are one component, the force -F d at
+/// pB and F d at pA, their moments about the CGs arm x (f e_k) in the other two components.
+template <bool Input, bool Switching, bool Damped, typename Row, typename Points>
+void axisRows(const Row* e, const Row* end, const Points& K, const double* w_in, const double* wdot_in, double veps,
+              Evaluation& ev, Sums& s) {
+  for (; e != end; ++e) {
+    const int k = e->axis;
+    double g = axisDeflection(*e, K), gdot = e->sign * (K.v[k][e->pb] - K.v[k][e->pa]);
+    double wdot = 0.0;
+    if constexpr (Input) {
+      wdot = e->input_sign * wdot_in[e->input];
+      g -= e->input_sign * w_in[e->input];
+      gdot -= wdot;
+    }
+    const double F = applyLaw<Switching, Damped>(e->law, e->row, g, gdot, veps, ev, s.P_diss);
+    if (F == 0.0) continue;
+    if constexpr (Input) s.P_in += F * -wdot;
+    const double fk = -F * e->sign;
+    s.f[e->b][k] += fk;
+    s.tau[e->b][e->k1] += K.arm[e->k2][e->pb] * fk;
+    s.tau[e->b][e->k2] -= K.arm[e->k1][e->pb] * fk;
+    s.f[e->a][k] -= fk;
+    s.tau[e->a][e->k1] -= K.arm[e->k2][e->pa] * fk;
+    s.tau[e->a][e->k2] += K.arm[e->k1][e->pa] * fk;
+  }
+}
+
+/// Body-fixed-direction rows of one class (PointPair::apply): -F d at pB, +F d at pA, the couple
+/// -F d x r on D (d turns with D); gdot = d . (vB - vA) + (w_D x d) . r.
+template <bool Switching, bool Damped, typename Row, typename Points>
+void directionRows(const Row* e, const Row* end, const Points& K, double veps, Evaluation& ev, Sums& s) {
+  for (; e != end; ++e) {
+    double r[3];
+    const double g = directionDeflection(*e, K, r);
+    const Vector3d& d = K.dir[e->dir];
+    const Vector3d& wd = K.w_x_dir[e->dir];
+    const int a = e->a, b = e->b, pa = e->pa, pb = e->pb;
+    const double gdot = (d[0] * (K.v[0][pb] - K.v[0][pa]) + d[1] * (K.v[1][pb] - K.v[1][pa]) +
+                         d[2] * (K.v[2][pb] - K.v[2][pa])) +
+                        (wd[0] * r[0] + wd[1] * r[1] + wd[2] * r[2]);
+    const double F = applyLaw<Switching, Damped>(e->law, e->row, g, gdot, veps, ev, s.P_diss);
+    if (F == 0.0) continue;
+    const double fB[3] = {-F * d[0], -F * d[1], -F * d[2]};
+    for (int c = 0; c < 3; ++c) {
+      const int c1 = c == 2 ? 0 : c + 1, c2 = c == 0 ? 2 : c - 1;
+      s.f[b][c] += fB[c];
+      s.tau[b][c] += K.arm[c1][pb] * fB[c2] - K.arm[c2][pb] * fB[c1];
+      s.f[a][c] -= fB[c];
+      s.tau[a][c] -= K.arm[c1][pa] * fB[c2] - K.arm[c2][pa] * fB[c1];
+      s.tau[e->d][c] += -F * (d[c1] * r[c2] - d[c2] * r[c1]);
+    }
+  }
+}
+
+/// Every class's rows (class C: input C & 4, switching C & 2, damped C & 1; rows of class C from
+/// begin[C] to begin[C + 1]).
+template <typename ARow, typename DRow, typename Points, std::size_t... C>
+void allRows(std::index_sequence<C...>, const ARow* ar, const int* ab, const DRow* dr, const int* db, const Points& K,
+             const double* w_in, const double* wdot_in, double veps, Evaluation& ev, Sums& s) {
+  (axisRows<(C & 4) != 0, (C & 2) != 0, (C & 1) != 0>(ar + ab[C], ar + ab[C + 1], K, w_in, wdot_in, veps, ev, s), ...);
+  (directionRows<(C & 2) != 0, (C & 1) != 0>(dr + db[C], dr + db[C + 1], K, veps, ev, s), ...);
 }
 }  // namespace
 
@@ -541,57 +642,18 @@ void CompiledModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& 
   PointKinematics K;
   pointKinematics<true>(P, K);
 
-  // spatial forces on the bodies (ground frame; torques about the CGs, which are the body origins);
-  // index kSink collects the ground's, dropped
-  double f[kNB + 1][3], tau[kNB + 1][3];
+  Sums S;
   for (int b = 0; b <= kNB; ++b)
-    for (int c = 0; c < 3; ++c) f[b][c] = tau[b][c] = 0.0;
+    for (int c = 0; c < 3; ++c) S.f[b][c] = S.tau[b][c] = 0.0;
   for (int b = 0; b < kNB; ++b) {
-    if (gravity_on_) f[b][2] = -bodies_[b].mass * gravity_in_per_s2_;
+    if (gravity_on_) S.f[b][2] = -bodies_[b].mass * gravity_in_per_s2_;
     ev.cg_z[b] = P.p[b][2];
   }
-  double P_diss = 0.0, P_in = 0.0;
-  for (const AxisRow& e : axis_rows_) {
-    // d = sign e_k: g, gdot one component; the force -F d at pB and F d at pA, their moments about
-    // the CGs arm x (f e_k) in the other two components
-    const int k = e.axis;
-    const double wdot = e.input_sign * wdot_in[e.input];
-    const double g = axisDeflection(e, K) - e.input_sign * w_in[e.input];
-    const double gdot = e.sign * (K.v[k][e.pb] - K.v[k][e.pa]) - wdot;
-    const double F = applyLaw(e.law, e.row, g, gdot, wdot, veps_, ev, P_diss, P_in);
-    if (F == 0.0) continue;
-    const double fk = -F * e.sign;
-    f[e.b][k] += fk;
-    tau[e.b][e.k1] += K.arm[e.k2][e.pb] * fk;
-    tau[e.b][e.k2] -= K.arm[e.k1][e.pb] * fk;
-    f[e.a][k] -= fk;
-    tau[e.a][e.k1] -= K.arm[e.k2][e.pa] * fk;
-    tau[e.a][e.k2] += K.arm[e.k1][e.pa] * fk;
-  }
-  for (const DirectionRow& e : direction_rows_) {
-    // PointPair::apply: -F d at pB, +F d at pA, the couple -F d x r on D (d turns with D);
-    // gdot = d . (vB - vA) + (w_D x d) . r
-    double r[3];
-    const double g = directionDeflection(e, K, r);
-    const Vector3d& d = K.dir[e.dir];
-    const Vector3d& wd = K.w_x_dir[e.dir];
-    const double gdot = (d[0] * (K.v[0][e.pb] - K.v[0][e.pa]) + d[1] * (K.v[1][e.pb] - K.v[1][e.pa]) +
-                         d[2] * (K.v[2][e.pb] - K.v[2][e.pa])) +
-                        (wd[0] * r[0] + wd[1] * r[1] + wd[2] * r[2]);
-    const double F = applyLaw(e.law, e.row, g, gdot, 0.0, veps_, ev, P_diss, P_in);
-    if (F == 0.0) continue;
-    const double fB[3] = {-F * d[0], -F * d[1], -F * d[2]};
-    const double* aB[3] = {&K.arm[0][e.pb], &K.arm[1][e.pb], &K.arm[2][e.pb]};
-    const double* aA[3] = {&K.arm[0][e.pa], &K.arm[1][e.pa], &K.arm[2][e.pa]};
-    for (int c = 0; c < 3; ++c) {
-      const int c1 = (c + 1) % 3, c2 = (c + 2) % 3;
-      f[e.b][c] += fB[c];
-      tau[e.b][c] += *aB[c1] * fB[c2] - *aB[c2] * fB[c1];
-      f[e.a][c] -= fB[c];
-      tau[e.a][c] -= *aA[c1] * fB[c2] - *aA[c2] * fB[c1];
-      tau[e.d][c] += -F * (d[c1] * r[c2] - d[c2] * r[c1]);
-    }
-  }
+  auto& f = S.f;
+  auto& tau = S.tau;
+  // the point pairs class by class, each loop without the others' branches
+  allRows(std::make_index_sequence<kClasses>{}, axis_rows_.data(), axis_class_begin_, direction_rows_.data(),
+          direction_class_begin_, K, w_in, wdot_in, veps_, ev, S);
   for (int row : angular_rows_) {
     const Deflection& d = rows_[row];
     // theta = body-fixed X-Y-Z angles of R_TB (Simbody's convertRotationToBodyFixedXYZ); the
@@ -612,7 +674,7 @@ void CompiledModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& 
     }
     const double gdot = n_T.dot(R_GT.transpose() * (P.w[d.pair.b] - P.w[d.pair.a]));
     const RowLaw law{d.k, d.c, d.f0, d.switching, d.spring_on, d.damper_on};
-    const double F = applyLaw(law, row, g, gdot, 0.0, veps_, ev, P_diss, P_in);
+    const double F = applyLaw<false, true>(law, row, g, gdot, veps_, ev, S.P_diss);
     if (F == 0.0) continue;
     const Vector3d tB = -F * (R_GT * n_T);   // tau_B = -M R_GT n_T on the bolster, the opposite on the truck
     for (int c = 0; c < 3; ++c) {
@@ -664,8 +726,8 @@ void CompiledModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& 
     ev.car_R = P.R[Car];
   }
   ev.kinetic_energy_in_lb = T;
-  ev.dissipated_power_in_lb_per_s = P_diss;
-  ev.input_power_in_lb_per_s = P_in;
+  ev.dissipated_power_in_lb_per_s = S.P_diss;
+  ev.input_power_in_lb_per_s = S.P_in;
 }
 
 Eigen::Matrix<double, kN, kN> CompiledModel::massMatrix(const Eigen::Ref<const Eigen::VectorXd>& q) const {

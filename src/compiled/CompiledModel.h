@@ -76,7 +76,7 @@ struct Deflection {
 /// Everything computed at one (t, q, qd).
 struct Evaluation {
   Eigen::Matrix<double, kN, 1> q, qd, qdd;
-  std::array<double, kMaxRows> g{}, gdot{}, g_input_rate{}, spring_force{}, damper_force{};
+  std::array<double, kMaxRows> g{}, gdot{}, spring_force{};
   std::array<bool, kMaxRows> engaged{};
   double kinetic_energy_in_lb = 0.0;
   std::array<double, kNB> cg_z{};   // the bodies' CG heights (the potential energy, potentialEnergy())
@@ -200,8 +200,12 @@ class CompiledModel : public Engine {
   };
   std::vector<WitnessSlot> witness_slots_;
   void buildPlan();
-  static double axisDeflection(const AxisRow& e, const PointKinematics& K);
-  static double directionDeflection(const DirectionRow& e, const PointKinematics& K, double (&r)[3]);
+  /// The rows' classes (input 4, switching 2, damped 1): axis_rows_ and direction_rows_ are sorted
+  /// by class, class c from *_class_begin_[c] to [c + 1], evaluate() loops over each without the
+  /// others' branches.
+  static constexpr int kClasses = 8;
+  int axis_class_begin_[kClasses + 1] = {};
+  int direction_class_begin_[kClasses + 1] = {};
   /// The rail inputs by input index (kNoInput: 0), their rates zero if `frozen`.
   static void inputTable(const RailInputs& in, bool frozen, double (&w)[kNoInput + 1], double (&wdot)[kNoInput + 1]);
   void build(const VehicleParameters& v, const Scenario& scenario, DampingModel damping);
