@@ -605,15 +605,25 @@ void directionRows(const Row* e, const Row* end, const Points& K, double veps, E
                         (wd[0] * r[0] + wd[1] * r[1] + wd[2] * r[2]);
     const double F = applyLaw<Switching, Damped>(e->law, e->row, g, gdot, veps, ev, s.P_diss);
     if (F == 0.0) continue;
-    const double fB[3] = {-F * d[0], -F * d[1], -F * d[2]};
-    for (int c = 0; c < 3; ++c) {
-      const int c1 = c == 2 ? 0 : c + 1, c2 = c == 0 ? 2 : c - 1;
-      s.f[b][c] += fB[c];
-      s.tau[b][c] += K.arm[c1][pb] * fB[c2] - K.arm[c2][pb] * fB[c1];
-      s.f[a][c] -= fB[c];
-      s.tau[a][c] -= K.arm[c1][pa] * fB[c2] - K.arm[c2][pa] * fB[c1];
-      s.tau[e->d][c] += -F * (d[c1] * r[c2] - d[c2] * r[c1]);
-    }
+    const double f0 = -F * d[0], f1 = -F * d[1], f2 = -F * d[2];
+    const double b0 = K.arm[0][pb], b1 = K.arm[1][pb], b2 = K.arm[2][pb];
+    const double a0 = K.arm[0][pa], a1 = K.arm[1][pa], a2 = K.arm[2][pa];
+    s.f[b][0] += f0;
+    s.f[b][1] += f1;
+    s.f[b][2] += f2;
+    s.tau[b][0] += b1 * f2 - b2 * f1;
+    s.tau[b][1] += b2 * f0 - b0 * f2;
+    s.tau[b][2] += b0 * f1 - b1 * f0;
+    s.f[a][0] -= f0;
+    s.f[a][1] -= f1;
+    s.f[a][2] -= f2;
+    s.tau[a][0] -= a1 * f2 - a2 * f1;
+    s.tau[a][1] -= a2 * f0 - a0 * f2;
+    s.tau[a][2] -= a0 * f1 - a1 * f0;
+    double* tD = s.tau[e->d];
+    tD[0] += -F * (d[1] * r[2] - d[2] * r[1]);
+    tD[1] += -F * (d[2] * r[0] - d[0] * r[2]);
+    tD[2] += -F * (d[0] * r[1] - d[1] * r[0]);
   }
 }
 
@@ -803,6 +813,11 @@ Eigen::VectorXd CompiledModel::staticEquilibrium(const RailInputs& inputs) {
 }
 
 void CompiledModel::witnesses(double t, const Eigen::VectorXd& y, Eigen::VectorXd& w) {
+  w.resize(numWitnesses());
+  if (isLastDerivativePoint(t, y)) {   // a step's end: its last stage's deflections
+    for (int i = 0; i < numWitnesses(); ++i) w[i] = last_.g[witness_rows_[i]];
+    return;
+  }
   // the switching deflections alone (no velocities, forces or solve), as evaluate() measures them
   Poses P;
   const Vec q = y.head<kN>(), zero = Vec::Zero();

@@ -226,6 +226,26 @@ TEST(CompiledEngine, WitnessesAreTheEvaluationsSwitchingDeflections) {
   EXPECT_GT(negative, 0);   // the state closes some clearances: the values are not all alike
 }
 
+TEST(CompiledEngine, WitnessesAtTheLastDerivativePointReuseItsDeflections) {
+  // witnesses() right after derivative() at the same point (a step's end) take that evaluation's
+  // deflections: bit for bit a fresh engine's, and again computed at another point
+  const auto c = loadShipped("rocking");
+  auto a = makeEngine("compiled", c.vehicle, c.scenario);
+  auto b = makeEngine("compiled", c.vehicle, c.scenario);
+  Eigen::VectorXd y = a->stateAtRest(a->staticEquilibrium(a->railInputs(2.0)));
+  for (int i = 0; i < kN; ++i) y[i] += 0.05 * std::sin(2.0 + i);   // bearings, gibs, springs closing
+  for (int i = 0; i < kN; ++i) y[kN + i] = 0.3 * std::cos(1.0 + i);
+  Eigen::VectorXd ydot, wa, wb;
+  a->derivative(2.0, y, ydot);
+  a->witnesses(2.0, y, wa);
+  b->witnesses(2.0, y, wb);
+  ASSERT_EQ(wa.size(), b->numWitnesses());
+  for (int i = 0; i < wa.size(); ++i) EXPECT_EQ(wa[i], wb[i]) << i;
+  a->witnesses(2.01, y, wa);   // another time: the rail inputs moved
+  b->witnesses(2.01, y, wb);
+  for (int i = 0; i < wa.size(); ++i) EXPECT_EQ(wa[i], wb[i]) << i;
+}
+
 TEST(CompiledEngine, DeclinesWhatItDoesNotModel) {
   auto c = loadShipped("rocking");
   c.vehicle.damping.model = DampingModel::FrictionWedge;
