@@ -708,9 +708,15 @@ void CompiledModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& 
     const Vector3d fw = Vector3d(tau[b][0], tau[b][1], tau[b][2]) - I * Vector3d(kin.aw0[0], kin.aw0[1], kin.aw0[2]) -
                         P.w[b].cross(Iw);
     T += 0.5 * (body.mass * P.v[b].squaredNorm() + P.w[b].dot(Iw));
-    blocks::BodyProjection<b> p{kin.Jv, kin.Jw, body.mass, {}, {fv[0], fv[1], fv[2]}, {fw[0], fw[1], fw[2]}, {}};
-    for (int r = 0; r < 3; ++r)
+    blocks::BodyProjection<b> p;   // every field set here or by addTo (I Jw): not zeroed first
+    p.Jv = kin.Jv;
+    p.Jw = kin.Jw;
+    p.mass = body.mass;
+    for (int r = 0; r < 3; ++r) {
+      p.fv[r] = fv[r];
+      p.fw[r] = fw[r];
       for (int c = 0; c < 3; ++c) p.I[r][c] = I(r, c);
+    }
     p.addTo(M);
   };
   project(std::integral_constant<int, Car>{});
