@@ -33,8 +33,9 @@ nlohmann::json staticEquilibriumReport(const StaticState& state, const VehiclePa
 /// damping.
 nlohmann::json modesReport(const ModelModes& modes, const VehicleParameters& vehicle, const Scenario& scenario);
 
-/// sweep.json: sweepJson(r) with the vehicle and scenario files, freight location, damping, rtol.
+/// sweep.json: sweepJson(r) with the vehicle and scenario files, freight location, damping, and of
+/// the runs' integrator options `io` rtol, event_location and stick_slip_location.
 nlohmann::json sweepReport(const analysis::SweepResult& r, const VehicleParameters& vehicle, const Scenario& scenario,
-                           double rtol);
+                           const IntegratorOptions& io);
 
 }  // namespace railcar

@@ -20,11 +20,17 @@ struct RunOptions {
   /// --event-location / --no-event-location: end a step at every clearance switch and rail-input
   /// kink (docs/numerics.md "Event location"); on by default.
   bool locate_events = true;
+  /// --locate-stick-slip: with event location, also the friction_wedge bristles' branch switches
+  /// (IntegratorOptions::locate_stick_slip); off by default.
+  bool locate_stick_slip = false;
   SteadyStateOptions steady_state;                   // --settle-*: run until periodic
 };
 
-/// The integrator options of `options` for its engine.
+/// The integrator options of `options` for its engine (the engine's one default tolerance).
 IntegratorOptions integratorOptionsFor(const RunOptions& options);
+/// The same for a model with `damping` (the vehicle's damping.model): the engine's default
+/// tolerance for that damping model (defaultRelativeTolerance(engine, damping)) unless given.
+IntegratorOptions integratorOptionsFor(const RunOptions& options, DampingModel damping);
 
 /// Runs the model from its static equilibrium for the scenario's duration (or until steady)
 /// on a new engine `options.engine` and returns the channels at the output interval, the dense

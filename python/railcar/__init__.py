@@ -74,6 +74,13 @@ def _number(key, value, *, whole=False):
     return value
 
 
+def _flag(key, value):
+    """`value` as a bool, or ArgumentError naming `key` (only True or False: no 0/1 or strings)."""
+    if not isinstance(value, bool):
+        raise ArgumentError(f"{key}: expected True or False, got {value!r}")
+    return value
+
+
 def _text(key, value, allowed=None):
     if value is None:
         return ""
@@ -237,11 +244,13 @@ def _models(vehicle, scenario):
 
 
 _RUN_OPTIONS = {
-    # keyword: (kind, command-line option) -- kinds: text, number, whole
+    # keyword: (kind, command-line option) -- kinds: text, number, whole, flag
     "closedform_variant": ("text", "--closedform-variant"),
     "integrator": ("text", "--integrator"),
     "step_s": ("number", "--step-s"),
     "rtol": ("number", "--rtol"),
+    "event_location": ("flag", "--event-location / --no-event-location"),
+    "locate_stick_slip": ("flag", "--locate-stick-slip"),
     "settle_tolerance": ("number", "--settle-tolerance"),
     "settle_cycles": ("whole", "--settle-cycles"),
     "max_duration_s": ("number", "--max-duration-s"),
@@ -260,6 +269,8 @@ def _run_options(engine, options, allowed=_RUN_OPTIONS):
         kind = allowed[key][0]
         if kind == "text":
             value = _text(key, value)
+        elif kind == "flag":
+            value = _flag(key, value)
         else:
             value = _number(key, value, whole=(kind == "whole"))
         setattr(o, key, value)
@@ -307,7 +318,8 @@ def run(vehicle, scenario=None, engine="simbody", *, out=None, **options):
     """Runs `scenario` (a Scenario, a name, default rocking) on `vehicle` as `railcar run` does.
 
     engine: simbody | closedform. options: closedform_variant (paper | corrected), integrator
-    (dopri5 | rk4), step_s, rtol (default: the engine's), settle_tolerance, settle_cycles,
+    (dopri5 | rk4), step_s, rtol (default: the engine's for the vehicle's damping model),
+    event_location (default True), locate_stick_slip (default False), settle_tolerance, settle_cycles,
     max_duration_s, settle_channel (the steady-state mode). out: also write the run's folder.
     The GIL is released during the run (threads run cases in parallel). Returns a RunResult.
     """
@@ -381,7 +393,9 @@ class SweepResult:
 
 def sweep(vehicle, scenario=None, speeds=(), engine="simbody", *, jobs=0, direction="", **options):
     """The scenario at every speed (mph), spread over `jobs` threads (0: every core), as
-    `railcar sweep`; direction: "" (independent runs) | up | down | both (branches)."""
+    `railcar sweep`; direction: "" (independent runs) | up | down | both (branches). options: those
+    of run() (rtol, event_location, locate_stick_slip, ...); sweep.json's report records rtol,
+    event_location and stick_slip_location."""
     vehicle, scenario = _models(vehicle, scenario)
     if isinstance(speeds, (str, bytes)) or not hasattr(speeds, "__iter__"):
         raise ArgumentError(f"speeds: expected a sequence of speeds in mph, got {speeds!r}")

@@ -52,6 +52,8 @@ struct RunOptions {
   std::string integrator = "dopri5";
   std::optional<double> step_s;
   std::optional<double> rtol;
+  bool event_location = true;        // --event-location / --no-event-location
+  bool locate_stick_slip = false;    // --locate-stick-slip
   std::optional<double> settle_tolerance;
   int settle_cycles = 5;
   double max_duration_s = 120.0;
@@ -86,6 +88,8 @@ railcar::RunOptions libraryOptions(const RunOptions& o) {
   r.integrator = parseIntegrator(o.integrator);
   if (o.step_s) r.rk4_step_s = *o.step_s;
   r.relative_tolerance = o.rtol;
+  r.locate_events = o.event_location;
+  r.locate_stick_slip = o.locate_stick_slip;
   r.steady_state = steadyStateOptionsFor(o.settle_tolerance, o.settle_cycles, o.max_duration_s, o.settle_channel);
   return r;
 }
@@ -156,7 +160,7 @@ ProgressCallback interruptCheck() {
 Finished runCase(const Model& m, const railcar::RunOptions& o, const ProgressCallback& progress = {}) {
   Finished f;
   auto engine = makeEngineFor(m, o.engine);
-  const IntegratorOptions io = integratorOptionsFor(o);
+  const IntegratorOptions io = integratorOptionsFor(o, m.vehicle->damping.model);
   RunControl control = runControlFor(*m.scenario, *m.vehicle);
   control.steady_state = o.steady_state;
   f.result = simulate(*engine, *m.scenario, io, progress, control);
@@ -289,12 +293,12 @@ py::tuple sweep(const Vehicle& v, const ScenarioHandle& s, const std::vector<dou
   so.jobs = jobs;
   so.direction = analysis::parseSweepDirection(direction);
   so.steady_state = ro.steady_state;
-  so.integrator = integratorOptionsFor(ro);
+  so.integrator = integratorOptionsFor(ro, m.vehicle->damping.model);
   std::string report, csv;
   {
     py::gil_scoped_release release;
     const analysis::SweepResult r = sweepSpeeds(m, speeds, so);
-    report = sweepReport(r, *m.vehicle, *m.scenario, so.integrator.relative_tolerance).dump();
+    report = sweepReport(r, *m.vehicle, *m.scenario, so.integrator).dump();
     csv = analysis::sweepCsv(r);
   }
   return py::make_tuple(report, csv);
@@ -439,6 +443,8 @@ PYBIND11_MODULE(_railcar, m) {
       .def_readwrite("integrator", &python::RunOptions::integrator)
       .def_readwrite("step_s", &python::RunOptions::step_s)
       .def_readwrite("rtol", &python::RunOptions::rtol)
+      .def_readwrite("event_location", &python::RunOptions::event_location)
+      .def_readwrite("locate_stick_slip", &python::RunOptions::locate_stick_slip)
       .def_readwrite("settle_tolerance", &python::RunOptions::settle_tolerance)
       .def_readwrite("settle_cycles", &python::RunOptions::settle_cycles)
       .def_readwrite("max_duration_s", &python::RunOptions::max_duration_s)

@@ -229,3 +229,29 @@ def test_pickled_models_load_again(car):
     assert (s2.speed_mph, s2.duration_s, s2.vehicle.overrides) == (s.speed_mph, s.duration_s, car.overrides)
     assert np.array_equal(railcar.run(car, s, engine="closedform").channels,
                           railcar.run(s2.vehicle, s2, engine="closedform").channels)
+
+
+def test_sweep_event_location_keywords_equal_the_cli(cli, tmp_path):
+    """locate_stick_slip and event_location as --locate-stick-slip and --no-event-location: the same
+    sweep.json (which records both settings) and sweep.csv as the command line's."""
+    car = railcar.load_vehicle(damping="friction_wedge")
+    scenario = railcar.load_scenario("rocking", car, duration_s=0.5)
+    reports = {}
+    for flags, keywords in (((), {}), (("--locate-stick-slip",), {"locate_stick_slip": True}),
+                            (("--no-event-location",), {"event_location": False})):
+        out = tmp_path / ("cli" + "".join(flags))
+        cli("sweep", "--engine", "closedform", "--damping", "friction_wedge", "--speeds", "17.5:17.5:1",
+            "--duration-s", "0.5", "--quiet", "--out", str(out), *flags)
+        s = railcar.sweep(car, scenario, [17.5], engine="closedform", **keywords)
+        assert s.csv == (out / "sweep.csv").read_text()
+        expected, got = without_wall_time(read_json(out / "sweep.json")), without_wall_time(s.report)
+        expected.pop("jobs"), got.pop("jobs")
+        assert got == expected
+        reports[flags] = got
+    assert reports[()]["event_location"] is True and reports[()]["stick_slip_location"] is False
+    assert reports[("--locate-stick-slip",)]["stick_slip_location"] is True
+    assert reports[("--no-event-location",)]["event_location"] is False
+    assert (reports[("--locate-stick-slip",)]["rows"][0]["force_evaluations"]
+            > reports[()]["rows"][0]["force_evaluations"])
+    with pytest.raises(railcar.ArgumentError, match="locate_stick_slip: expected True or False"):
+        railcar.sweep(car, scenario, [17.5], engine="closedform", locate_stick_slip=1)

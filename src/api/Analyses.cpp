@@ -56,7 +56,7 @@ analysis::Comparison compareRuns(const Model& model, const RunOptions& reference
   std::exception_ptr ea, eb;
   auto run = [&](Engine& engine, const RunOptions& o, RunResult& r, std::exception_ptr& err) {
     try {
-      r = simulate(engine, *model.scenario, integratorOptionsFor(o), {}, control);
+      r = simulate(engine, *model.scenario, integratorOptionsFor(o, model.vehicle->damping.model), {}, control);
     } catch (...) {
       err = std::current_exception();
     }

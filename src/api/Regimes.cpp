@@ -21,11 +21,11 @@ std::string resolveSuitePath(const std::string& arg) {
 
 namespace {
 
-studies::StudyOptions studyOptions(const RunOptions& options, const EngineSettings& settings, int jobs) {
+studies::StudyOptions studyOptions(const RunOptions& options, const EngineSettings& settings, int jobs, DampingModel damping) {
   studies::StudyOptions so;
   so.engine = options.engine;
   so.engine_settings = settings;
-  so.integrator = integratorOptionsFor(options);
+  so.integrator = integratorOptionsFor(options, damping);
   so.jobs = jobs;
   return so;
 }
@@ -35,18 +35,18 @@ studies::StudyOptions studyOptions(const RunOptions& options, const EngineSettin
 studies::StudyResult runRegimes(const studies::Suite& suite, const VehicleParameters& vehicle,
                                 const RunOptions& options, const EngineSettings& settings, int jobs,
                                 const studies::StudyProgress& progress) {
-  return studies::runStudy(suite, vehicle, studyOptions(options, settings, jobs), progress);
+  return studies::runStudy(suite, vehicle, studyOptions(options, settings, jobs, vehicle.damping.model), progress);
 }
 
 studies::StudyPlan planRegimes(const studies::Suite& suite, const VehicleParameters& vehicle, const RunOptions& options,
                                const EngineSettings& settings) {
-  return studies::planStudy(suite, vehicle, studyOptions(options, settings, 1));
+  return studies::planStudy(suite, vehicle, studyOptions(options, settings, 1, vehicle.damping.model));
 }
 
 studies::CaseOutcome runRegimeCase(const studies::StudyPlan& plan, std::size_t i, const studies::Suite& suite,
                                    const VehicleParameters& vehicle, const RunOptions& options,
                                    const EngineSettings& settings, bool keep_history) {
-  return studies::runStudyCase(plan, i, suite, vehicle, studyOptions(options, settings, 1), keep_history);
+  return studies::runStudyCase(plan, i, suite, vehicle, studyOptions(options, settings, 1, vehicle.damping.model), keep_history);
 }
 
 studies::StudyResult assembleRegimes(studies::StudyPlan plan, std::vector<studies::CaseOutcome> outcomes, int jobs,
@@ -57,7 +57,7 @@ studies::StudyResult assembleRegimes(studies::StudyPlan plan, std::vector<studie
 studies::RegimeVerification verifyRegimes(const studies::Suite& suite, const VehicleParameters& vehicle,
                                           const studies::StudyResult& study, const RunOptions& reference,
                                           const EngineSettings& settings, int cases, int jobs) {
-  return studies::verifyStudy(suite, vehicle, study, studyOptions(reference, settings, jobs), cases);
+  return studies::verifyStudy(suite, vehicle, study, studyOptions(reference, settings, jobs, vehicle.damping.model), cases);
 }
 
 TimeSeries worstCaseHistory(const TimeSeries& s) {

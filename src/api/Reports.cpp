@@ -83,13 +83,15 @@ nlohmann::json modesReport(const ModelModes& m, const VehicleParameters& vehicle
 }
 
 nlohmann::json sweepReport(const analysis::SweepResult& r, const VehicleParameters& vehicle, const Scenario& scenario,
-                           double rtol) {
+                           const IntegratorOptions& io) {
   nlohmann::json j = analysis::sweepJson(r);
   j["vehicle_file"] = vehicle.source_file;
   j["scenario_file"] = scenario.source_file;
   j["freight_location"] = scenario.freight.name;
   j["damping"] = dampingName(vehicle.damping.model);
-  j["rtol"] = rtol;
+  j["rtol"] = io.relative_tolerance;
+  j["event_location"] = io.locate_events;            // summary.json's run keys of the same name
+  j["stick_slip_location"] = io.locate_stick_slip;
   return j;
 }
 

@@ -12,8 +12,9 @@ std::unique_ptr<Engine> makeEngineFor(const Model& model, const std::string& eng
   return makeEngine(engine_name, *model.vehicle, *model.scenario, model.settings);
 }
 
-IntegratorOptions integratorOptionsFor(const RunOptions& options) {
-  IntegratorOptions o = defaultIntegratorOptions(options.engine);
+namespace {
+/// `o` (the engine's default tolerances) with the options' integrator, step, tolerance, events.
+IntegratorOptions withRunOptions(IntegratorOptions o, const RunOptions& options) {
   o.kind = options.integrator;
   o.rk4_step_s = options.rk4_step_s;
   if (options.relative_tolerance) {
@@ -21,14 +22,25 @@ IntegratorOptions integratorOptionsFor(const RunOptions& options) {
     o.absolute_tolerance = *options.relative_tolerance * 1e-2;
   }
   o.locate_events = options.locate_events;
+  o.locate_stick_slip = options.locate_stick_slip;
   return o;
+}
+}  // namespace
+
+IntegratorOptions integratorOptionsFor(const RunOptions& options) {
+  return withRunOptions(defaultIntegratorOptions(options.engine), options);
+}
+
+IntegratorOptions integratorOptionsFor(const RunOptions& options, DampingModel damping) {
+  return withRunOptions(defaultIntegratorOptions(options.engine, damping), options);
 }
 
 RunResult runModel(const Model& model, const RunOptions& options, const ProgressCallback& progress) {
   auto engine = makeEngineFor(model, options.engine);   // the run's own state
   RunControl control = runControlFor(*model.scenario, *model.vehicle);
   control.steady_state = options.steady_state;
-  return simulate(*engine, *model.scenario, integratorOptionsFor(options), progress, control);
+  return simulate(*engine, *model.scenario, integratorOptionsFor(options, model.vehicle->damping.model), progress,
+                  control);
 }
 
 }  // namespace railcar

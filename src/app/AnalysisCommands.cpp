@@ -90,6 +90,7 @@ struct AnalysisCommands::State {
     std::string out;
     std::optional<double> rtol;        // empty: the engine's default
     bool event_location = true;        // --event-location / --no-event-location
+    bool stick_slip_location = false;  // --locate-stick-slip
     std::string direction;             // empty: independent runs
     SteadyStateChoice steady;
     bool quiet = false;
@@ -143,6 +144,7 @@ AnalysisCommands::AnalysisCommands(CLI::App& app) : s_(std::make_unique<State>()
                           " (docs/performance.md)")
       ->check(checkedNumber(option_bounds::kRtol));
   addEventLocationOptions(s.sweep, s.sw.event_location);
+  addLocateStickSlipOption(s.sweep, s.sw.stick_slip_location);
   s.sweep->add_option("--direction", s.sw.direction,
                       "up | down | both: run the speeds in order, each continuing from the previous speed's final "
                       "state (rising, falling, or both branches), to show the jump and its hysteresis; default: each "
@@ -344,8 +346,9 @@ int AnalysisCommands::State::runSweep() {
   o.jobs = sw.jobs;
   o.direction = analysis::parseSweepDirection(sw.direction);
   o.steady_state = steadyStateOptions(sw.steady);
-  o.integrator = defaultIntegratorOptions(sw.model.engine);
+  o.integrator = defaultIntegratorOptions(sw.model.engine, vehicle.damping.model);
   o.integrator.locate_events = sw.event_location;
+  o.integrator.locate_stick_slip = sw.stick_slip_location;
   if (sw.rtol) {
     o.integrator.relative_tolerance = *sw.rtol;
     o.integrator.absolute_tolerance = *sw.rtol * 1e-2;
@@ -360,14 +363,15 @@ int AnalysisCommands::State::runSweep() {
   ResultFolder folder(sw.out.empty() ? defaultOutputFolder("sweep-", scenario.name) : sw.out, sweepFolderEntries());
 
   const analysis::SweepResult r = analysis::runSweep(vehicle, scenario, speeds, o, progress);
-  nlohmann::json j = sweepReport(r, model.vehicle, model.scenario, o.integrator.relative_tolerance);
+  nlohmann::json j = sweepReport(r, model.vehicle, model.scenario, o.integrator);
   std::optional<analysis::SweepVerification> verification;
   if (!sw.verify.engine.empty()) {   // the worst cases again on the reference engine, at its own tolerance
     analysis::SweepOptions ov = o;
     ov.engine = sw.verify.engine;
-    ov.integrator = defaultIntegratorOptions(sw.verify.engine);
+    ov.integrator = defaultIntegratorOptions(sw.verify.engine, vehicle.damping.model);
     if (sw.rtol) ov.integrator = o.integrator;
     ov.integrator.locate_events = sw.event_location;
+    ov.integrator.locate_stick_slip = sw.stick_slip_location;
     verification = analysis::verifySweep(vehicle, scenario, r, ov, sw.verify.cases);
     j["verification"] = analysis::verificationJson(*verification);
   }

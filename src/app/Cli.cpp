@@ -72,7 +72,7 @@ int runCommand(const RunOptions& o) {
   // checked before the run: a destination holding other files is refused at once
   ResultFolder folder(o.out.empty() ? defaultOutputFolder("", l.scenario.name) : o.out, runFolderEntries());
   auto engine = makeEngine(o.model.engine, l.vehicle, l.scenario, engineSettings(o.model));
-  const IntegratorOptions io = integratorOptions(o.integrator, o.model.engine);
+  const IntegratorOptions io = integratorOptions(o.integrator, o.model.engine, l.vehicle.damping.model);
   RunControl control = runControlFor(l.scenario, l.vehicle);
   control.steady_state = steadyStateOptions(o.steady);
   const RunResult r = simulate(*engine, l.scenario, io, terminalProgress(o.quiet), control);
@@ -138,7 +138,7 @@ struct BenchOptions {
 
 int benchCommand(const BenchOptions& o) {
   Loaded l = loadModel(o.model);
-  const IntegratorOptions io = integratorOptions(o.integrator, o.model.engine);
+  const IntegratorOptions io = integratorOptions(o.integrator, o.model.engine, l.vehicle.damping.model);
   double best = 1e300;
   long evals = 0;
   std::string engine_name;

@@ -156,7 +156,11 @@ void addIntegratorOptions(CLI::App* cmd, IntegratorChoice& c) {
                       " (docs/performance.md)")
       ->check(checkedNumber(option_bounds::kRtol));
   addEventLocationOptions(cmd, c.event_location);
-  cmd->add_flag("--locate-stick-slip", c.stick_slip_location,
+  addLocateStickSlipOption(cmd, c.stick_slip_location);
+}
+
+void addLocateStickSlipOption(CLI::App* cmd, bool& locate) {
+  cmd->add_flag("--locate-stick-slip", locate,
                 "dopri5 with event location: also end a step at the friction_wedge bristles' branch switches "
                 "(slip entered or left, the limit reached; docs/numerics.md \"Event location\"); off by default: "
                 "about twice the evaluations for little accuracy (docs/performance.md)");
@@ -178,16 +182,15 @@ SteadyStateOptions steadyStateOptions(const SteadyStateChoice& c) {
   return steadyStateOptionsFor(c.tolerance, c.cycles, c.max_duration_s, c.channel);
 }
 
-IntegratorOptions integratorOptions(const IntegratorChoice& c, const std::string& engine) {
+IntegratorOptions integratorOptions(const IntegratorChoice& c, const std::string& engine, DampingModel damping) {
   RunOptions o;
   o.engine = engine;
   o.integrator = parseIntegrator(c.method);
   o.rk4_step_s = c.step_s;
   o.relative_tolerance = c.rtol;
   o.locate_events = c.event_location;
-  IntegratorOptions io = integratorOptionsFor(o);
-  io.locate_stick_slip = c.stick_slip_location;
-  return io;
+  o.locate_stick_slip = c.stick_slip_location;
+  return integratorOptionsFor(o, damping);
 }
 
 ProgressBar::ProgressBar(bool quiet) : enabled_(!quiet && isatty(STDERR_FILENO)) {}

@@ -89,8 +89,11 @@ void addVerifyOptions(CLI::App* cmd, VerifyChoice& c, const std::string& what, c
 void addIntegratorOptions(CLI::App* cmd, IntegratorChoice& c);
 /// --event-location (the default) and --no-event-location, setting `locate`.
 void addEventLocationOptions(CLI::App* cmd, bool& locate);
-/// The options for a run of `engine` (its default tolerance unless --rtol is given).
-IntegratorOptions integratorOptions(const IntegratorChoice& c, const std::string& engine);
+/// --locate-stick-slip (off by default), setting `locate` (IntegratorOptions::locate_stick_slip).
+void addLocateStickSlipOption(CLI::App* cmd, bool& locate);
+/// The options for a run of `engine` with `damping` (the engine's default tolerance for that
+/// damping model, defaultRelativeTolerance(engine, damping), unless --rtol is given).
+IntegratorOptions integratorOptions(const IntegratorChoice& c, const std::string& engine, DampingModel damping);
 
 /// The steady-state options of run and sweep (--settle-tolerance turns the mode on).
 struct SteadyStateChoice {

@@ -64,17 +64,18 @@ int runCompareCommand(const CompareOptions& o) {
   // one engine per thread: independent systems (docs/analysis.md)
   RunResult ra, rb;
   std::exception_ptr ea, eb;
-  auto run = [&](Engine& engine, const std::string& name, RunResult& r, std::exception_ptr& err) {
+  auto run = [&](Engine& engine, const std::string& name, const VehicleParameters& vehicle, RunResult& r,
+                 std::exception_ptr& err) {
     try {
-      r = simulate(engine, l.scenario, integratorOptions(o.integrator, name), {},
+      r = simulate(engine, l.scenario, integratorOptions(o.integrator, name, vehicle.damping.model), {},
                    runControlFor(l.scenario, l.vehicle));   // each engine's default rtol
     } catch (...) {
       err = std::current_exception();
     }
   };
   if (!o.quiet) std::cerr << "compare: running " << a << " and " << b << "\n";
-  std::thread other([&] { run(*engine_other, engine_b, rb, eb); });
-  run(*engine_ref, engine_a, ra, ea);
+  std::thread other([&] { run(*engine_other, engine_b, l.vehicle, rb, eb); });
+  run(*engine_ref, engine_a, vehicle_a, ra, ea);
   other.join();
   if (ea) std::rethrow_exception(ea);
   if (eb) std::rethrow_exception(eb);

@@ -24,8 +24,11 @@ std::string engineNameList(const std::string& separator) {
 
 std::string defaultToleranceList() {
   std::string out;
-  for (const EngineInfo& e : engineRegistry())
+  for (const EngineInfo& e : engineRegistry()) {
     out += (out.empty() ? "" : ", ") + roundTripText(e.default_relative_tolerance) + " for " + e.name;
+    for (const DampingTolerance& d : e.damping_tolerances)
+      out += std::string(" (") + roundTripText(d.relative_tolerance) + " with " + dampingName(d.damping) + ")";
+  }
   return out;
 }
 
@@ -66,11 +69,28 @@ double defaultRelativeTolerance(const std::string& engine_name) {
   return engineInfo(engine_name).default_relative_tolerance;
 }
 
-IntegratorOptions defaultIntegratorOptions(const std::string& engine_name) {
+double defaultRelativeTolerance(const std::string& engine_name, DampingModel damping) {
+  const EngineInfo& e = engineInfo(engine_name);
+  for (const DampingTolerance& d : e.damping_tolerances)
+    if (d.damping == damping) return d.relative_tolerance;
+  return e.default_relative_tolerance;
+}
+
+namespace {
+IntegratorOptions withTolerance(double rtol) {
   IntegratorOptions o;
-  o.relative_tolerance = defaultRelativeTolerance(engine_name);
+  o.relative_tolerance = rtol;
   o.absolute_tolerance = 1e-2 * o.relative_tolerance;
   return o;
+}
+}  // namespace
+
+IntegratorOptions defaultIntegratorOptions(const std::string& engine_name) {
+  return withTolerance(defaultRelativeTolerance(engine_name));
+}
+
+IntegratorOptions defaultIntegratorOptions(const std::string& engine_name, DampingModel damping) {
+  return withTolerance(defaultRelativeTolerance(engine_name, damping));
 }
 
 std::unique_ptr<Engine> makeEngine(const std::string& engine_name, const VehicleParameters& vehicle,

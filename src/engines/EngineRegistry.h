@@ -26,6 +26,13 @@ struct EngineOptionInfo {
   std::string description;          // one line, for help texts
 };
 
+/// A damping model whose runs on an engine need another default tolerance than the engine's
+/// (EngineInfo::damping_tolerances): measured against the same 0.1% criterion (docs/performance.md).
+struct DampingTolerance {
+  DampingModel damping;
+  double relative_tolerance;
+};
+
 /// Builds the engine of an entry (the vehicle passed checkPlausibility already).
 using EngineFactory = std::unique_ptr<Engine> (*)(const VehicleParameters& vehicle, const Scenario& scenario,
                                                   const EngineSettings& settings);
@@ -42,6 +49,9 @@ struct EngineInfo {
   std::vector<CarBodyModel> carbody_models;   // car-body models it builds (docs/flexible.md)
   std::vector<EngineOptionInfo> options;      // settings it reads
   EngineFactory factory;
+  /// The damping models whose default tolerance is not default_relative_tolerance (the only
+  /// exceptions of the table; e.g. Simbody's stick-slip wedges, docs/performance.md).
+  std::vector<DampingTolerance> damping_tolerances = {};
 };
 
 /// All engines, in a fixed order (closedform, simbody).
@@ -58,7 +68,8 @@ const EngineInfo& registeredEngine(const std::string& name);
 /// The registered names joined by `separator` ("closedform, simbody").
 std::string engineNameList(const std::string& separator = ", ");
 
-/// "1e-05 for closedform, 1e-05 for simbody": the default tolerances, for help texts.
+/// "1e-05 for closedform, 1e-05 for simbody (1e-06 with friction_wedge)": the default
+/// tolerances with their damping-model exceptions, for help texts.
 std::string defaultToleranceList();
 
 /// The option `key` of whichever engine reads it; throws railcar::Error for an unknown key.
@@ -74,6 +85,11 @@ const std::vector<std::string>& engineNames();
 double defaultRelativeTolerance(const std::string& engine_name);
 /// IntegratorOptions{} with the engine's default tolerances (absolute = relative / 100).
 IntegratorOptions defaultIntegratorOptions(const std::string& engine_name);
+/// The engine's default tolerance for runs with `damping` (the vehicle's damping.model after any
+/// --damping): its EngineInfo::damping_tolerances entry, else default_relative_tolerance.
+double defaultRelativeTolerance(const std::string& engine_name, DampingModel damping);
+/// IntegratorOptions{} with that tolerance (absolute = relative / 100).
+IntegratorOptions defaultIntegratorOptions(const std::string& engine_name, DampingModel damping);
 
 /// Builds the engine named `engine_name` for a vehicle and scenario (after checkPlausibility,
 /// one check for every engine); `settings` chooses the closed-form variant. Throws

@@ -23,7 +23,11 @@ EngineInfo simbodyEntry() {
           1.0e-5,
           {CarBodyModel::Rigid, CarBodyModel::TorsionalTwoMass, CarBodyModel::Beam},
           {},
-          &buildSimbody};
+          &buildSimbody,
+          // stick-slip wedges: the bolsters' vertical mode rings undamped while their wedges slip,
+          // and at 1e-5 its phase misses the 0.1% peak criterion (docs/performance.md "Simbody's
+          // stick-slip wedges at the default tolerance")
+          {{DampingModel::FrictionWedge, 1.0e-6}}};
 }
 
 }  // namespace railcar::engines

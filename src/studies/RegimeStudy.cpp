@@ -111,7 +111,8 @@ CaseOutcome runStudyCase(const StudyPlan& plan, std::size_t i, const Suite& suit
     throw Error("regime case " + std::to_string(i) + ": the study has " + std::to_string(plan.cases.size()) + " cases");
   const StudyCase& c = plan.cases[i];
   const Regime& g = suite.regimes[c.regime];
-  const IntegratorOptions integrator = options.integrator ? *options.integrator : defaultIntegratorOptions(options.engine);
+  const IntegratorOptions integrator =
+      options.integrator ? *options.integrator : defaultIntegratorOptions(options.engine, vehicle.damping.model);
   const StaticReference ref = levelTrackReference(c.scenario, vehicle, options);
   auto engine = makeEngine(options.engine, vehicle, c.scenario, options.engine_settings);
   RunResult run;

@@ -23,7 +23,7 @@ namespace railcar::studies {
 struct StudyOptions {
   std::string engine = "simbody";
   EngineSettings engine_settings;
-  std::optional<IntegratorOptions> integrator;   // empty: defaultIntegratorOptions(engine)
+  std::optional<IntegratorOptions> integrator;   // empty: defaultIntegratorOptions(engine, vehicle.damping.model)
   int jobs = 0;                                   // <= 0: all cores
 };
 

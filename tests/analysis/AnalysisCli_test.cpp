@@ -102,6 +102,48 @@ TEST(AnalysisCli, SweepWritesCsvAndJson) {
   EXPECT_EQ(csv.rfind("speed_mph,max_roll_pp_deg,", 0), 0u);
 }
 
+// sweep.json records the runs' event-location settings (summary.json's run keys) and
+// --locate-stick-slip reaches every run: more events located, more evaluations.
+TEST(AnalysisCli, SweepRecordsAndPassesTheEventLocationSettings) {
+  railcar::test::TempDir d;
+  const std::string base = "sweep --engine closedform --damping friction_wedge --speeds 17.5:17.5:1 --duration-s 0.5 "
+                           "--jobs 1 --quiet --out ";
+  auto sweep = [&](const std::string& flags, const std::string& dir) {
+    const Result r = run(base + d.file(dir) + flags, d);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    nlohmann::json j;
+    std::ifstream(d.file(dir + "/sweep.json")) >> j;
+    return j;
+  };
+  const nlohmann::json plain = sweep("", "plain"), located = sweep(" --locate-stick-slip", "located"),
+                       none = sweep(" --no-event-location", "none");
+  EXPECT_EQ(plain["event_location"], true);
+  EXPECT_EQ(plain["stick_slip_location"], false);
+  EXPECT_EQ(plain["rtol"], 1e-5);
+  EXPECT_EQ(located["event_location"], true);
+  EXPECT_EQ(located["stick_slip_location"], true);
+  EXPECT_EQ(none["event_location"], false);
+  EXPECT_GT(located["rows"][0]["force_evaluations"].get<long>(), plain["rows"][0]["force_evaluations"].get<long>());
+  EXPECT_NE(none["rows"][0]["force_evaluations"], plain["rows"][0]["force_evaluations"]);
+}
+
+// Simbody's friction_wedge runs take the registry's damping-model tolerance, 1e-6, in run and sweep
+// alike (docs/performance.md); viscous keeps 1e-5.
+TEST(AnalysisCli, SimbodyFrictionWedgeDefaultsToItsOwnTolerance) {
+  railcar::test::TempDir d;
+  nlohmann::json wedge, viscous, swept;
+  ASSERT_EQ(run("run --engine simbody --damping friction_wedge --duration-s 0.02 --quiet --out " + d.file("w"), d).exit_code, 0);
+  std::ifstream(d.file("w/summary.json")) >> wedge;
+  ASSERT_EQ(run("run --engine simbody --duration-s 0.02 --quiet --out " + d.file("v"), d).exit_code, 0);
+  std::ifstream(d.file("v/summary.json")) >> viscous;
+  ASSERT_EQ(run("sweep --engine simbody --damping friction_wedge --speeds 17:17:1 --duration-s 0.02 --quiet --out " +
+                    d.file("s"), d).exit_code, 0);
+  std::ifstream(d.file("s/sweep.json")) >> swept;
+  EXPECT_EQ(wedge["run"]["rtol"], 1e-6);
+  EXPECT_EQ(viscous["run"]["rtol"], 1e-5);
+  EXPECT_EQ(swept["rtol"], 1e-6);
+}
+
 TEST(AnalysisCli, ModesJsonIsSortedByFrequency) {
   railcar::test::TempDir d;
   const Result r = run("modes --json", d);

@@ -54,7 +54,7 @@ void study_run(benchmark::State& state, const std::string& engine_name, const st
                railcar::DampingModel damping, railcar::TruckType truck, bool locate_events = true,
                bool locate_stick_slip = false) {
   const Case c = studyCase(scenario_name, damping, truck);
-  railcar::IntegratorOptions io = railcar::defaultIntegratorOptions(engine_name);
+  railcar::IntegratorOptions io = railcar::defaultIntegratorOptions(engine_name, damping);   // the damping model's default
   io.locate_events = locate_events;
   io.locate_stick_slip = locate_stick_slip;
   railcar::RunResult r;

@@ -21,7 +21,7 @@ namespace {
 TEST(EngineRegistry, NamesInTableOrder) {
   EXPECT_EQ(engineNames(), (std::vector<std::string>{"closedform", "simbody", "compiled"}));
   EXPECT_EQ(engineNameList(), "closedform, simbody, compiled");
-  EXPECT_EQ(defaultToleranceList(), "1e-05 for closedform, 1e-05 for simbody, 1e-05 for compiled");
+  EXPECT_EQ(defaultToleranceList(), "1e-05 for closedform, 1e-05 for simbody (1e-06 with friction_wedge), 1e-05 for compiled");
 }
 
 TEST(EngineRegistry, EveryEntryBuildsAnEngineThatAnswersToItsName) {
@@ -96,3 +96,18 @@ TEST(EngineRegistry, SimNamesNoEngine) {
 
 }  // namespace
 }  // namespace railcar
+
+// The one exception of the table (docs/performance.md "Simbody's stick-slip wedges at the default
+// tolerance"): Simbody's friction_wedge runs at 1e-6, every other engine and damping model at the
+// engine's one default; the help texts say so.
+TEST(EngineRegistry, DampingModelTolerances) {
+  using railcar::DampingModel;
+  EXPECT_EQ(railcar::defaultRelativeTolerance("simbody", DampingModel::FrictionWedge), 1e-6);
+  EXPECT_EQ(railcar::defaultRelativeTolerance("simbody", DampingModel::Viscous), 1e-5);
+  EXPECT_EQ(railcar::defaultRelativeTolerance("simbody", DampingModel::Coulomb), 1e-5);
+  EXPECT_EQ(railcar::defaultRelativeTolerance("closedform", DampingModel::FrictionWedge), 1e-5);
+  EXPECT_EQ(railcar::defaultRelativeTolerance("closedform-corrected", DampingModel::FrictionWedge), 1e-5);
+  const railcar::IntegratorOptions o = railcar::defaultIntegratorOptions("simbody", DampingModel::FrictionWedge);
+  EXPECT_EQ(o.relative_tolerance, 1e-6);
+  EXPECT_EQ(o.absolute_tolerance, 1e-8);   // the help texts' list: NamesInTableOrder
+}
