@@ -17,6 +17,7 @@
 #include "output/SummaryKeys.h"
 #include "output/Summary.h"
 #include "scenario/ScenarioLoader.h"
+#include "track/MeasuredTrack.h"
 
 namespace railcar::analysis {
 
@@ -123,10 +124,14 @@ SweepResult runSweep(const VehicleParameters& vehicle, const Scenario& scenario,
                      const SweepOptions& options, const SweepProgress& progress) {
   if (speeds.empty()) throw Error("sweep: no speeds");
   const auto wall_start = std::chrono::steady_clock::now();
+  // A measured track's file is read and resampled once, here; every speed's scenario (a copy)
+  // shares the immutable result (a 100-mile file takes about a second to parse).
+  Scenario shared = scenario;
+  shareMeasuredTracks(shared.track);
   // One scenario per speed, validated here (in this thread) with the loaders' own checks.
   std::vector<Scenario> scenarios;
   for (double v : speeds) {
-    Scenario sc = scenario;
+    Scenario sc = shared;
     applyScenarioOverrides(sc, v, options.duration_s, "", vehicle);
     scenarios.push_back(sc);
   }

@@ -8,6 +8,7 @@
 #include "core/Error.h"
 #include "engines/EngineRegistry.h"
 #include "scenario/ScenarioLoader.h"
+#include "track/MeasuredTrack.h"
 #include "validation/Parallel.h"
 
 namespace railcar::analysis {
@@ -70,11 +71,13 @@ SweepVerification verifySweep(const VehicleParameters& vehicle, const Scenario& 
   });
   picks.resize(std::min<std::size_t>(picks.size(), static_cast<std::size_t>(cases)));
   const bool continuing = sweep.direction != SweepDirection::Independent;
+  Scenario shared = scenario;   // a measured track's file read once (as runSweep does)
+  shareMeasuredTracks(shared.track);
   SweepVerification v;   // the engine's own name labels it; an unknown name fails before the runs
-  v.engine = makeEngine(options.engine, vehicle, scenario, options.engine_settings)->name();
+  v.engine = makeEngine(options.engine, vehicle, shared, options.engine_settings)->name();
   std::vector<SweepRow> ref(picks.size());
   validation::parallelFor(picks.size(), options.jobs, [&](std::size_t k) {
-    Scenario sc = scenario;
+    Scenario sc = shared;
     applyScenarioOverrides(sc, picks[k].row->speed_mph, options.duration_s, "", vehicle);
     ref[k] = runSweepCase(vehicle, sc, picks[k].row->speed_mph, options, picks[k].start, continuing);
   });

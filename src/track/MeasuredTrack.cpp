@@ -70,18 +70,28 @@ SampledTrack resampleGeometry(const GeometryData& g, double spacing_in, double b
   return SampledTrack(s0, h, std::move(out), outside);
 }
 
-MeasuredTrack::MeasuredTrack(const MeasuredSpec& spec, const WheelBase& wheels, double run_length_in)
-    : ProfileSource(wheels), spec_(spec) {
+std::shared_ptr<const SampledTrack> readMeasuredTrack(const MeasuredSpec& spec) {
   const GeometryData g = readGeometryFile(spec.file);
   const SampledTrack::Outside outside =
       spec.past_end == PastEnd::Smooth ? SampledTrack::Outside::Zero : SampledTrack::Outside::Clamp;
-  track_ = resampleGeometry(g, spec.spacing_in, spec.band_min_wavelength_in, spec.band_max_wavelength_in, outside);
-  start_in_ = spec.start_given ? spec.start_in : track_.start_in() + wheels.span_in();
+  return std::make_shared<const SampledTrack>(
+      resampleGeometry(g, spec.spacing_in, spec.band_min_wavelength_in, spec.band_max_wavelength_in, outside));
+}
+
+void shareMeasuredTracks(TrackSpec& spec) {
+  for (MeasuredSpec& m : spec.measured)
+    if (!m.resampled) m.resampled = readMeasuredTrack(m);
+}
+
+MeasuredTrack::MeasuredTrack(const MeasuredSpec& spec, const WheelBase& wheels, double run_length_in)
+    : ProfileSource(wheels), spec_(spec), track_(spec.resampled ? spec.resampled : readMeasuredTrack(spec)) {
+  const SampledTrack& track = *track_;
+  start_in_ = spec.start_given ? spec.start_in : track.start_in() + wheels.span_in();
   if (run_length_in > 0.0 && wheels.speed_in_per_s > 0.0) {
-    const double nyquist_hz = wheels.speed_in_per_s / (2.0 * track_.spacing_in());
+    const double nyquist_hz = wheels.speed_in_per_s / (2.0 * track.spacing_in());
     if (nyquist_hz < kMinNyquist_hz)
       throw InputError(spec.file, "spacing",
-                       "spacing " + ft(track_.spacing_in()) + " is too coarse for " +
+                       "spacing " + ft(track.spacing_in()) + " is too coarse for " +
                            yaml::formatNumber(wheels.speed_in_per_s / units::kInPerSecPerMph) + " mph: the wheels see at most V/(2h) = " +
                            yaml::formatNumber(std::round(nyquist_hz * 100) / 100) + " Hz, below " +
                            yaml::formatNumber(kMinNyquist_hz) + " Hz (docs/track.md); use a finer file or a higher speed");
@@ -89,17 +99,17 @@ MeasuredTrack::MeasuredTrack(const MeasuredSpec& spec, const WheelBase& wheels, 
   if (run_length_in > 0.0) {
     const double from = start_in_ - wheels.span_in(), to = start_in_ + run_length_in;
     const double eps = 1e-9 * std::max(1.0, std::fabs(to));
-    if (spec.past_end == PastEnd::Error && (from < track_.start_in() - eps || to > track_.end_in() + eps))
+    if (spec.past_end == PastEnd::Error && (from < track.start_in() - eps || to > track.end_in() + eps))
       throw InputError(spec.file, "distance",
                        "the run needs track from " + ft(from) + " (rear axle at t = 0) to " + ft(to) +
-                           " (leading axle at the end), the file covers " + ft(track_.start_in()) + " to " +
-                           ft(track_.end_in()) + " (set past_end: smooth to run on smooth track beyond it, "
+                           " (leading axle at the end), the file covers " + ft(track.start_in()) + " to " +
+                           ft(track.end_in()) + " (set past_end: smooth to run on smooth track beyond it, "
                            "or start_ft / a shorter duration)");
   }
 }
 
 RailPoint MeasuredTrack::geometry(double s_in) const {
-  RailPoint p = track_.at(s_in + start_in_);
+  RailPoint p = track_->at(s_in + start_in_);
   if (spec_.scale != 1.0) {
     p.z_left *= spec_.scale; p.z_right *= spec_.scale; p.y_left *= spec_.scale; p.y_right *= spec_.scale;
     p.dz_left *= spec_.scale; p.dz_right *= spec_.scale; p.dy_left *= spec_.scale; p.dy_right *= spec_.scale;

@@ -12,6 +12,7 @@
 // plus the car's axle span, so every wheel starts on the file); no looping. A run that needs
 // track outside the file is an error naming the file (past_end: error) or runs on smooth
 // track there (past_end: smooth).
+#include <memory>
 #include <string>
 
 #include "track/GeometryFile.h"
@@ -25,6 +26,16 @@ namespace railcar {
 SampledTrack resampleGeometry(const GeometryData& g, double spacing_in, double band_min_in,
                               double band_max_in, SampledTrack::Outside outside);
 
+/// Steps 1-4 for the spec's file: reads it and resamples it (what MeasuredTrack does when the spec
+/// holds no `resampled` track). Throws railcar::InputError naming the file for a bad file.
+std::shared_ptr<const SampledTrack> readMeasuredTrack(const MeasuredSpec& spec);
+
+/// Reads and resamples every measured source of `spec` once into its `resampled` (those not
+/// yet read), so that the tracks built from copies of `spec` (a sweep's cases, on any thread)
+/// share the one immutable result instead of each parsing the file again: the same samples
+/// bit for bit, the speed and run-length checks still made by each MeasuredTrack.
+void shareMeasuredTracks(TrackSpec& spec);
+
 class MeasuredTrack : public ProfileSource {
  public:
   /// `run_length_in`: distance the leading axle travels (V x duration); 0: no range check.
@@ -33,7 +44,7 @@ class MeasuredTrack : public ProfileSource {
   MeasuredTrack(const MeasuredSpec& spec, const WheelBase& wheels, double run_length_in);
   RailPoint geometry(double s_in) const override;
 
-  const SampledTrack& samples() const { return track_; }
+  const SampledTrack& samples() const { return *track_; }
   double start_in() const { return start_in_; }
 
   /// The input at the file's Nyquist wavenumber reaches the wheels at V/(2h); below this a
@@ -42,7 +53,7 @@ class MeasuredTrack : public ProfileSource {
 
  private:
   MeasuredSpec spec_;
-  SampledTrack track_;
+  std::shared_ptr<const SampledTrack> track_;   // immutable, possibly shared (shareMeasuredTracks)
   double start_in_ = 0.0;
 };
 

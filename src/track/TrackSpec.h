@@ -5,10 +5,13 @@
 // inside (files give ft and in; converted at the boundary).
 #include <algorithm>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace railcar {
+
+class SampledTrack;   // track/SampledTrack.h
 
 /// Joints of the right rail relative to the left (App. C-5): half a rail length behind
 /// (rocking), at the same place (bounce), or `stagger_offset_in` behind.
@@ -45,6 +48,9 @@ struct MeasuredSpec {
                                              // distance + the car's axle span (all wheels on the file)
   PastEnd past_end = PastEnd::Error;
   double scale = 1.0;                        // multiplies every channel
+  /// The file read and resampled once (shareMeasuredTracks, track/MeasuredTrack.h: a sweep's
+  /// cases share it, immutable); empty: each MeasuredTrack reads and resamples the file itself.
+  std::shared_ptr<const SampledTrack> resampled;
 };
 
 /// `random`: FRA class spectra (Hamid et al. 1983; docs/track.md "Random track").

@@ -2,12 +2,19 @@
 // depend on the number of threads.
 #include "analysis/Sweep.h"
 
+#include <array>
+#include <cmath>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "core/Error.h"
+#include "engines/EngineRegistry.h"
+#include "scenario/ScenarioLoader.h"
 #include "support/ShippedModels.h"
+#include "support/TempFiles.h"
+#include "track/GeometryFile.h"
 
 namespace railcar::analysis {
 namespace {
@@ -73,6 +80,46 @@ TEST(Sweep, ResultsDoNotDependOnTheNumberOfJobs) {
   for (std::size_t i = 1; i < 3; ++i)
     if (one.rows[i].max_roll_pp_deg > one.rows[best].max_roll_pp_deg) best = i;
   EXPECT_EQ(j["critical_speed_mph"].get<double>(), speeds[best]);
+}
+
+// A measured track file is read once per sweep and shared by its cases (track/MeasuredTrack.h
+// shareMeasuredTracks): the rows equal those of cases that each read the file themselves, and the
+// caller's scenario is left as it was.
+TEST(Sweep, AMeasuredTrackReadOnceGivesTheRowsOfCasesThatReadItThemselves) {
+  auto c = test_support::loadShipped("rocking");
+  test::TempDir dir;
+  std::vector<double> s;
+  std::array<std::vector<double>, 4> ch;
+  for (double x = -1200.0; x <= 6000.0; x += 6.0) {
+    s.push_back(x);
+    ch[0].push_back(0.3 * std::sin(x / 62.0));
+    ch[1].push_back(-0.2 * std::sin(x / 47.0));
+    ch[2].push_back(0.0);
+    ch[3].push_back(0.0);
+  }
+  writeGeometryFile(dir.file("t.csv"), s, ch, 4);
+  c.scenario.track = TrackSpec{};
+  MeasuredSpec m;
+  m.file = dir.file("t.csv");
+  c.scenario.track.measured.push_back(m);
+  SweepOptions o;
+  o.engine = "closedform";
+  o.integrator = defaultIntegratorOptions("closedform");
+  o.duration_s = 0.4;
+  o.jobs = 2;
+  const std::vector<double> speeds = {15.0, 20.0};
+  const SweepResult r = runSweep(c.vehicle, c.scenario, speeds, o);
+  EXPECT_FALSE(c.scenario.track.measured[0].resampled);
+  ASSERT_EQ(r.rows.size(), 2u);
+  for (std::size_t i = 0; i < speeds.size(); ++i) {
+    Scenario own = c.scenario;   // no shared read: its engine reads the file
+    applyScenarioOverrides(own, speeds[i], o.duration_s, "", c.vehicle);
+    const SweepRow row = runSweepCase(c.vehicle, own, speeds[i], o, std::nullopt, false);
+    EXPECT_EQ(r.rows[i].max_roll_pp_deg, row.max_roll_pp_deg) << speeds[i];
+    EXPECT_EQ(r.rows[i].min_wheels_front_left_lb, row.min_wheels_front_left_lb) << speeds[i];
+    EXPECT_EQ(r.rows[i].force_evaluations, row.force_evaluations) << speeds[i];
+    EXPECT_GT(row.max_roll_pp_deg, 0.0);
+  }
 }
 
 TEST(Sweep, UnknownEngineFailsBeforeAnyRun) {

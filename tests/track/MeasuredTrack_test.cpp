@@ -3,6 +3,7 @@
 // measured-file form of the rocking case equal to the built-in rocking case.
 #include <cmath>
 #include <cstdio>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -197,6 +198,41 @@ TEST(MeasuredTrack, PastTheEndIsSmoothTrackWhenAsked) {
   const MeasuredTrack t(spec, w, 200 * 12.0);   // no error
   EXPECT_EQ(t.geometry(150 * 12.0).z_left, 0.0);
   EXPECT_NE(t.geometry(50 * 12.0 + 3.0).z_left, 0.0);
+}
+
+/// A sweep reads a measured file once (shareMeasuredTracks) and its cases' tracks share it: every
+/// copy of the spec builds its track on the one resampled object, without the file (removed
+/// here), from two threads at once, and each equals a track that read the file itself bit for bit.
+TEST(MeasuredTrack, TracksOfASharedSpecUseTheOneReadAndEqualAFreshRead) {
+  test::TempDir dir;
+  MeasuredSpec spec = specOf(dir, sines({{1.25, 0.3}, {64.0, 0.5}}, 0.25, 2048.0));
+  spec.spacing_in = 12.0;   // resampled and low-passed: the costly steps are shared too
+  const MeasuredTrack fresh(spec, WheelBase{}, 0.0);
+  TrackSpec shared;
+  shared.measured.push_back(spec);
+  shareMeasuredTracks(shared);
+  const std::shared_ptr<const SampledTrack> once = shared.measured[0].resampled;
+  ASSERT_TRUE(once);
+  shareMeasuredTracks(shared);   // already read: kept
+  EXPECT_EQ(shared.measured[0].resampled, once);
+  std::remove(spec.file.c_str());
+  std::vector<double> a(4000), b(4000);
+  auto build = [&](std::vector<double>& out) {
+    const TrackSpec copy = shared;   // as each sweep case's scenario
+    const MeasuredTrack t(copy.measured[0], WheelBase{}, 0.0);
+    EXPECT_EQ(&t.samples(), once.get());
+    for (std::size_t k = 0; k < out.size(); ++k) out[k] = t.geometry(0.5 * 12.0 * double(k) + 0.37).z_left;
+  };
+  std::thread other([&] { build(b); });
+  build(a);
+  other.join();
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    const double expected = fresh.geometry(0.5 * 12.0 * double(k) + 0.37).z_left;
+    ASSERT_EQ(a[k], expected) << k;
+    ASSERT_EQ(b[k], expected) << k;
+  }
+  spec.resampled.reset();   // not shared: the file is read again, and it is gone
+  EXPECT_THROW(MeasuredTrack(spec, WheelBase{}, 0.0), Error);
 }
 
 /// The rocking case's track written as a geometry file (0.25 in spacing) and run from it:
