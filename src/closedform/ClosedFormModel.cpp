@@ -110,6 +110,7 @@ ClosedFormModel::ClosedFormModel(const VehicleParameters& v, const Scenario& sce
   for (const std::string& c : freightElementChannelNames(scenario)) channel_names_.push_back(c);
   spring_on_.fill(true);
   damper_on_.fill(true);
+  updateElementLaws();
   for (int c = 0; c < channels::kChannelElements; ++c)
     channel_elements_[c] = elementIndex(channels::channelElementNames()[c]);
   mass_blocks_ = MassBlocks(eq_->num_mass_blocks, eq_->mass_block_start, eq_->mass_block_coordinates);
@@ -188,6 +189,20 @@ void ClosedFormModel::setForceGroupEnabled(const std::string& name, bool enabled
       }
   if (matched == 0)
     throw Error(std::string("closedform: force group '") + forceGroupName(group) + "' matches no element");
+  updateElementLaws();
+}
+
+void ClosedFormModel::updateElementLaws() {
+  laws_.any_coulomb = false;
+  for (int k = 0; k < kNE; ++k) {
+    const Element& e = elements_[k];
+    laws_.stiffness[k] = e.stiffness_lb_per_in;
+    laws_.spring_acts[k] = spring_on_[k];
+    laws_.clearance[k] = e.law == ElementLaw::Clearance;
+    laws_.damping[k] = damper_on_[k] ? e.damping_lb_s_per_in : 0.0;
+    laws_.coulomb[k] = damper_on_[k] ? e.coulomb_force_lb : 0.0;
+    laws_.any_coulomb = laws_.any_coulomb || laws_.coulomb[k] != 0.0;
+  }
 }
 
 void ClosedFormModel::buildElements(const VehicleParameters& v, DampingModel damping,
@@ -269,7 +284,7 @@ Eigen::Matrix<double, kN, kN> ClosedFormModel::massMatrix(
 
 void ClosedFormModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
                                const Eigen::Ref<const Eigen::VectorXd>& qd, Evaluation& ev,
-                               const RailInputs* frozen, const double* z, bool kinetic_energy) const {
+                               const RailInputs* frozen, const double* z, bool energies) const {
   ++evaluations_;
   ev.q = q.head<kN>();
   ev.qd = qd.head<kN>();
@@ -283,41 +298,38 @@ void ClosedFormModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>
   eq_->deflections(ev.q.data(), u.data(), T, sym_, ev.g.data());
   eq_->deflectionRates(ev.q.data(), ev.qd.data(), ud.data(), T, sym_, ev.gdot.data(), ev.g_input_rate.data());
 
+  // The element laws over the arrays (no reductions in the loop: it vectorizes).
   Eigen::Matrix<double, kNE, 1> F;  // total force of each element along its deflection
-  double V = 0.0, P_diss = 0.0, P_in = 0.0;
+  const ElementLaws& L = laws_;
   for (int k = 0; k < kNE; ++k) {
-    const Element& e = elements_[k];
     const double gk = ev.g[k];
-    ev.engaged[k] = e.law == ElementLaw::Spring || gk < 0.0;
-    const double fs = ev.engaged[k] && spring_on_[k] ? e.stiffness_lb_per_in * gk : 0.0;
-    if (ev.engaged[k]) V += 0.5 * e.stiffness_lb_per_in * gk * gk;
-    double fd = 0.0;
-    if (damper_on_[k]) {   // (switched off only by the audit)
-      if (e.damping_lb_s_per_in != 0.0) fd += e.damping_lb_s_per_in * ev.gdot[k];
-      if (e.coulomb_force_lb != 0.0)   // SGNFUN
-        fd += e.coulomb_force_lb * std::tanh(ev.gdot[k] / coulomb_velocity_in_per_s_);
-    }
+    const bool engaged = !L.clearance[k] || gk < 0.0;
+    ev.engaged[k] = engaged;
+    const double fs = engaged && L.spring_acts[k] ? L.stiffness[k] * gk : 0.0;
+    const double fd = 0.0 + L.damping[k] * ev.gdot[k];   // (0.0 +: a +0 force where no damper acts, as before)
     ev.spring_force_lb[k] = fs;
     ev.damper_force_lb[k] = fd;
-    F[k] = fs + fd;
-    // d(E+V)/dt = sum (fs + fd) g_t - sum fd gdot  (docs/model.md "Energy balance")
-    P_diss += fd * ev.gdot[k];
-    P_in += (fs + fd) * ev.g_input_rate[k];
   }
+  if (L.any_coulomb)
+    for (int k = 0; k < kNE; ++k)
+      if (L.coulomb[k] != 0.0)   // SGNFUN
+        ev.damper_force_lb[k] += L.coulomb[k] * std::tanh(ev.gdot[k] / coulomb_velocity_in_per_s_);
+  using ElementVector = Eigen::Map<const Eigen::Matrix<double, kNE, 1>>;
+  const ElementVector fs(ev.spring_force_lb.data()), fd(ev.damper_force_lb.data());
+  // d(E+V)/dt = sum (fs + fd) g_t - sum fd gdot  (docs/model.md "Energy balance")
+  ev.dissipated_power_in_lb_per_s = fd.dot(ElementVector(ev.gdot.data()));
+  ev.bristle_energy_in_lb = 0.0;
   if (wedges_.count() > 0) {   // friction_wedge: the bristle forces on their elements (WedgeStates)
     static constexpr std::array<double, WedgeStates::kWedges> kUnloaded{};
     std::array<double, kNE> fw{};
     const WedgeStates::Totals w = wedges_.evaluate(z ? z : kUnloaded.data(), ev.g.data(), ev.gdot.data(),
                                                    damper_on_.data(), fw.data(), ev.zdot.data());
-    for (int k = 0; k < kNE; ++k) {
-      ev.damper_force_lb[k] += fw[k];
-      F[k] += fw[k];
-      P_in += fw[k] * ev.g_input_rate[k];
-    }
-    V += w.stored_energy_in_lb;   // the bristles' (docs/damping.md D4)
-    P_diss += w.dissipated_power_in_lb_per_s;
+    for (int k = 0; k < kNE; ++k) ev.damper_force_lb[k] += fw[k];
+    ev.bristle_energy_in_lb = w.stored_energy_in_lb;   // the bristles' (docs/damping.md D4)
+    ev.dissipated_power_in_lb_per_s += w.dissipated_power_in_lb_per_s;   // (their F v - dV/dt)
   }
-  for (int i = 0; i < kN; ++i) V += weight_on_coordinate_lb_[i] * ev.q[i];
+  F = fs + fd;
+  ev.input_power_in_lb_per_s = F.dot(ElementVector(ev.g_input_rate.data()));
 
   Eigen::Matrix<double, kN, 1> Qf;   // -J^T F
   eq_->elementForces(ev.q.data(), T, sym_, F.data(), Qf.data());
@@ -330,10 +342,18 @@ void ClosedFormModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>
   eq_->velocityTerms(ev.q.data(), ev.qd.data(), T, sym_, c.data());
   ev.qdd = mass_blocks_.solve(M.data(), Qf - c);
 
-  ev.kinetic_energy_in_lb = kinetic_energy ? 0.5 * mass_blocks_.quadraticForm(M.data(), ev.qd) : 0.0;
+  ev.kinetic_energy_in_lb = ev.potential_energy_in_lb = 0.0;
+  if (energies) addEnergies(ev);
+}
+
+void ClosedFormModel::addEnergies(Evaluation& ev) const {
+  ev.kinetic_energy_in_lb = 0.5 * mass_blocks_.quadraticForm(ev.mass.data(), ev.qd);
+  double V = 0.0;   // the engaged springs, the bristles, gravity
+  for (int k = 0; k < kNE; ++k)
+    if (ev.engaged[k]) V += 0.5 * laws_.stiffness[k] * ev.g[k] * ev.g[k];
+  V += ev.bristle_energy_in_lb;
+  for (int i = 0; i < kN; ++i) V += weight_on_coordinate_lb_[i] * ev.q[i];
   ev.potential_energy_in_lb = V;
-  ev.dissipated_power_in_lb_per_s = P_diss;
-  ev.input_power_in_lb_per_s = P_in;
 }
 
 Eigen::Matrix<double, kN, 1> ClosedFormModel::generalizedForces(const Evaluation& ev) const {
@@ -367,7 +387,7 @@ bool ClosedFormModel::holdsEvaluationAt(double t, const Eigen::VectorXd& y) cons
 void ClosedFormModel::derivative(double t, const Eigen::VectorXd& y, Eigen::VectorXd& ydot) {
   if (!holdsEvaluationAt(t, y)) {
     last_valid_ = false;   // (until evaluate returns: it may throw)
-    evaluate(t, y.head(kN), y.segment(kN, kN), last_, nullptr, bristles(y), false);   // (its kinetic energy: channels())
+    evaluate(t, y.head(kN), y.segment(kN, kN), last_, nullptr, bristles(y), false);   // (the energies: channels())
     last_t_ = t;
     last_y_ = y;
     last_valid_ = true;
@@ -379,7 +399,7 @@ void ClosedFormModel::derivative(double t, const Eigen::VectorXd& y, Eigen::Vect
   ydot[2 * kN] = ev.dissipated_power_in_lb_per_s;
   ydot[2 * kN + 1] = ev.input_power_in_lb_per_s;
   for (int i = 0; i < wedges_.count(); ++i) ydot[2 * kN + 2 + i] = ev.zdot[i];
-  if (!ydot.allFinite())
+  if (!((ydot.array() * 0.0).sum() == 0.0))   // all finite (a sum of zeros; inf or NaN make it NaN)
     throw Error("closedform: the state derivative is not finite at t = " + std::to_string(t) +
                 " s (the run diverged)");
 }
@@ -399,7 +419,7 @@ void ClosedFormModel::channels(double t, const Eigen::VectorXd& y, std::vector<d
   // at a step's end the integrator has just evaluated the derivative there (first same as last)
   const bool reuse = holdsEvaluationAt(t, y);
   if (reuse)
-    last_.kinetic_energy_in_lb = 0.5 * mass_blocks_.quadraticForm(last_.mass.data(), last_.qd);
+    addEnergies(last_);
   else
     evaluate(t, y.head(kN), y.segment(kN, kN), scratch_, nullptr, bristles(y));
   const Evaluation& ev = reuse ? last_ : scratch_;

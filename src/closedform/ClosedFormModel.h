@@ -53,7 +53,8 @@ struct Evaluation {
   std::array<double, kNE> damper_force_lb{};   // c gdot, F0 tanh(gdot/v) or the wedges' bristle forces
   std::array<bool, kNE> engaged{};             // clearance closed (always true for springs)
   double kinetic_energy_in_lb = 0.0;
-  double potential_energy_in_lb = 0.0;         // springs + gravity
+  double potential_energy_in_lb = 0.0;         // springs + bristles + gravity
+  double bristle_energy_in_lb = 0.0;           // the stick-slip wedges' stored energy (part of the above)
   double dissipated_power_in_lb_per_s = 0.0;   // sum F_damper gdot >= 0
   double input_power_in_lb_per_s = 0.0;        // work rate of the rail and coupler inputs
   generated::Trigonometry trig;                // sines and cosines of the angles of q
@@ -99,12 +100,12 @@ class ClosedFormModel : public Engine {
 
   /// Full evaluation at (t, q, qd) with the scenario's inputs at t, or, when
   /// `frozen` is given, with those inputs held still (zero rates); z: the wedges' bristle
-  /// deflections (wedges().count() of them; nullptr: all 0, unloaded); without the kinetic
-  /// energy (left 0) when `kinetic_energy` is false (derivative(): only the channels need it).
+  /// deflections (wedges().count() of them; nullptr: all 0, unloaded); without the kinetic and
+  /// potential energies (left 0) when `energies` is false (derivative(): only the channels need them).
   void evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
                 const Eigen::Ref<const Eigen::VectorXd>& qd, Evaluation& ev,
                 const RailInputs* frozen = nullptr, const double* z = nullptr,
-                bool kinetic_energy = true) const;
+                bool energies = true) const;
 
   /// Generalized forces Q(q, qd, t) (springs, dampers, gravity), without inertia.
   Eigen::Matrix<double, kN, 1> generalizedForces(const Evaluation& ev) const;
@@ -140,6 +141,18 @@ class ClosedFormModel : public Engine {
   const double* bristles(const Eigen::VectorXd& y) const;
   // audit masks: which parts of each element act (all, normally)
   std::array<bool, kNE> spring_on_{}, damper_on_{};
+  /// The element laws as arrays, the audit's masks applied (rebuilt by setForceGroupEnabled):
+  /// what evaluate()'s element loop reads, instead of the Element records with their names.
+  struct ElementLaws {
+    std::array<double, kNE> stiffness{};    // k (the potential energy counts it even when masked)
+    std::array<bool, kNE> spring_acts{};    // the spring's force acts (spring_on_)
+    std::array<bool, kNE> clearance{};      // ElementLaw::Clearance: engaged while g < 0
+    std::array<double, kNE> damping{};      // c where the damper acts, else 0
+    std::array<double, kNE> coulomb{};      // F0 where the damper acts, else 0
+    bool any_coulomb = false;
+  };
+  ElementLaws laws_;
+  void updateElementLaws();
   bool gravity_on_ = true;
   double vertical_c_ = 0.0;
   std::vector<std::string> channel_names_;
@@ -153,6 +166,8 @@ class ClosedFormModel : public Engine {
   /// channels and the witnesses where it has just evaluated the derivative (a step's end, first
   /// same as last), and gets them from it without a second evaluation.
   bool holdsEvaluationAt(double t, const Eigen::VectorXd& y) const;
+  /// The kinetic and potential energies of an evaluation (the channels').
+  void addEnergies(Evaluation& ev) const;
   Evaluation last_;
   Evaluation scratch_;   // channels() elsewhere (e.g. mid-step), leaving last_ as it is
   double last_t_ = 0.0;
