@@ -28,7 +28,7 @@ Structure of the model (see docs/model.md):
     acceleration J qdd + (dJ/dt) qd is emitted.
   * Cost per evaluation (issue 16, docs/performance.md): every function reads the
     sines and cosines of the 15 angles from one table (trigonometry(), once per
-    evaluation); M is written block by block (the connected components of its
+    evaluation, by glibc's vector sin/cos: core/SinCos.h); M is written block by block (the connected components of its
     pattern, emitted as tables for closedform/MassBlocks).
 
 Usage: derive_closedform.py            regenerate the files
@@ -539,6 +539,9 @@ def generate_cpp(M, c, elements, points, variant):
     out.append('#include "closedform/generated/PaperEquations.h"')
     out.append("")
     out.append("#include <cmath>")
+    if variant == "paper":
+        out.append("")
+        out.append('#include "core/SinCos.h"')
     out.append("")
     out.append("namespace railcar::closedform::generated {")
     out.append("")
@@ -561,13 +564,10 @@ def generate_cpp(M, c, elements, points, variant):
     # mass matrix
     if variant == "paper":
         out.append("void trigonometry(const double* q, Trigonometry& T) {")
-        # the angles as locals first: a store to T could alias q, and the compiler pairs the
-        # sin and cos of one local into one sincos call
-        for i, a in enumerate(ANGLE_NAMES):
-            out.append("  const double %s = q[%d];" % (a, Q_NAMES.index(a)))
-        for i, a in enumerate(ANGLE_NAMES):
-            out.append("  T.s[%d] = std::sin(%s);" % (i, a))
-            out.append("  T.c[%d] = std::cos(%s);" % (i, a))
+        # the angles gathered, then all their sines and cosines by the vector library, several
+        # angles per call (core/SinCos.h)
+        out.append("  const double angles[kNumAngles] = {%s};" % ", ".join("q[%d]" % Q_NAMES.index(a) for a in ANGLE_NAMES))
+        out.append("  railcar::sinCos(angles, kNumAngles, T.s, T.c);")
         out.append("}")
         out.append("")
     out.append("namespace %s {" % variant)
@@ -660,7 +660,8 @@ def generate_header(elements, points):
         "};",
         "",
         "/// The sines and cosines of the %d rotation angles (%s), in that order: computed once" % (len(ANGLE_NAMES), ", ".join(ANGLE_NAMES[:3]) + ", ..."),
-        "/// per evaluation by trigonometry() and read by every function below.",
+        "/// per evaluation by trigonometry() (glibc's vector sin and cos, core/SinCos.h) and read by",
+        "/// every function below.",
         "inline constexpr int kNumAngles = %d;" % len(ANGLE_NAMES),
         "struct Trigonometry {",
         "  double s[kNumAngles];",

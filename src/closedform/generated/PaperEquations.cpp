@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include "core/SinCos.h"
+
 namespace railcar::closedform::generated {
 
 const char* const kElementNames[kNumElements] = {
@@ -127,51 +129,8 @@ const char* const kPointNames[kNumPoints] = {
 };
 
 void trigonometry(const double* q, Trigonometry& T) {
-  const double psi1 = q[3];
-  const double phi1 = q[4];
-  const double alpha1 = q[5];
-  const double psi2 = q[7];
-  const double phi2 = q[8];
-  const double alpha2 = q[9];
-  const double psi3 = q[11];
-  const double phi3 = q[12];
-  const double alpha3 = q[13];
-  const double psi4 = q[16];
-  const double phi4 = q[17];
-  const double alpha4 = q[18];
-  const double psi5 = q[21];
-  const double phi5 = q[22];
-  const double alpha5 = q[23];
-  T.s[0] = std::sin(psi1);
-  T.c[0] = std::cos(psi1);
-  T.s[1] = std::sin(phi1);
-  T.c[1] = std::cos(phi1);
-  T.s[2] = std::sin(alpha1);
-  T.c[2] = std::cos(alpha1);
-  T.s[3] = std::sin(psi2);
-  T.c[3] = std::cos(psi2);
-  T.s[4] = std::sin(phi2);
-  T.c[4] = std::cos(phi2);
-  T.s[5] = std::sin(alpha2);
-  T.c[5] = std::cos(alpha2);
-  T.s[6] = std::sin(psi3);
-  T.c[6] = std::cos(psi3);
-  T.s[7] = std::sin(phi3);
-  T.c[7] = std::cos(phi3);
-  T.s[8] = std::sin(alpha3);
-  T.c[8] = std::cos(alpha3);
-  T.s[9] = std::sin(psi4);
-  T.c[9] = std::cos(psi4);
-  T.s[10] = std::sin(phi4);
-  T.c[10] = std::cos(phi4);
-  T.s[11] = std::sin(alpha4);
-  T.c[11] = std::cos(alpha4);
-  T.s[12] = std::sin(psi5);
-  T.c[12] = std::cos(psi5);
-  T.s[13] = std::sin(phi5);
-  T.c[13] = std::cos(phi5);
-  T.s[14] = std::sin(alpha5);
-  T.c[14] = std::cos(alpha5);
+  const double angles[kNumAngles] = {q[3], q[4], q[5], q[7], q[8], q[9], q[11], q[12], q[13], q[16], q[17], q[18], q[21], q[22], q[23]};
+  railcar::sinCos(angles, kNumAngles, T.s, T.c);
 }
 
 namespace paper {

@@ -61,7 +61,8 @@ struct PaperSymbols {
 };
 
 /// The sines and cosines of the 15 rotation angles (psi1, phi1, alpha1, ...), in that order: computed once
-/// per evaluation by trigonometry() and read by every function below.
+/// per evaluation by trigonometry() (glibc's vector sin and cos, core/SinCos.h) and read by
+/// every function below.
 inline constexpr int kNumAngles = 15;
 struct Trigonometry {
   double s[kNumAngles];

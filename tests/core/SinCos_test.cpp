@@ -1,0 +1,63 @@
+// The vector sines and cosines (core/SinCos.h) against long double: within libmvec's stated
+// 4 ulp over the closed form's angles and beyond, the same value for an angle wherever it sits
+// in the array and whatever the count (the padded tail uses the same function).
+#include "core/SinCos.h"
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+namespace railcar {
+namespace {
+
+/// |a - exact| in units of the spacing of doubles just below |exact| (the finer of its two ulps).
+double ulps(double a, long double exact) {
+  const double r = static_cast<double>(exact);
+  const double spacing = std::fabs(r) - std::nextafter(std::fabs(r), 0.0);
+  return static_cast<double>(std::fabs(static_cast<long double>(a) - exact) / spacing);
+}
+
+TEST(SinCos, WithinFourUlpOfTheExactValues) {
+  std::mt19937_64 random(16);
+  for (const double range : {1e-6, 1e-2, 0.1, 1.0, 4.0}) {
+    std::uniform_real_distribution<double> angle(-range, range);
+    std::vector<double> x(15), s(15), c(15);
+    double worst = 0.0;
+    for (int trial = 0; trial < 2000; ++trial) {
+      for (double& v : x) v = angle(random);
+      sinCos(x.data(), 15, s.data(), c.data());
+      for (int i = 0; i < 15; ++i) {
+        worst = std::fmax(worst, ulps(s[i], sinl(static_cast<long double>(x[i]))));
+        worst = std::fmax(worst, ulps(c[i], cosl(static_cast<long double>(x[i]))));
+      }
+    }
+    EXPECT_LE(worst, 4.0) << "|x| <= " << range;
+  }
+  double s0, c0;
+  const double zero = 0.0;
+  sinCos(&zero, 1, &s0, &c0);
+  EXPECT_EQ(s0, 0.0);
+  EXPECT_EQ(c0, 1.0);
+}
+
+TEST(SinCos, AnAnglesValueDoesNotDependOnTheCountOrItsPlace) {
+  std::vector<double> x(17);
+  for (int i = 0; i < 17; ++i) x[i] = 0.01 * (i - 8) + 1e-4 * i * i;
+  std::vector<double> s_all(17), c_all(17);
+  sinCos(x.data(), 17, s_all.data(), c_all.data());
+  for (int n = 1; n <= 17; ++n)
+    for (int start = 0; start + n <= 17; start += 3) {
+      std::vector<double> s(n), c(n);
+      sinCos(x.data() + start, n, s.data(), c.data());
+      for (int i = 0; i < n; ++i) {
+        EXPECT_EQ(s[i], s_all[start + i]) << "n " << n << " start " << start << " i " << i;
+        EXPECT_EQ(c[i], c_all[start + i]) << "n " << n << " start " << start << " i " << i;
+      }
+    }
+  EXPECT_TRUE(sinCosWidth() == 1 || sinCosWidth() == 2 || sinCosWidth() == 4);
+}
+
+}  // namespace
+}  // namespace railcar
