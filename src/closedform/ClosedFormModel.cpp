@@ -197,8 +197,8 @@ void ClosedFormModel::updateElementLaws() {
   for (int k = 0; k < kNE; ++k) {
     const Element& e = elements_[k];
     laws_.stiffness[k] = e.stiffness_lb_per_in;
-    laws_.spring_acts[k] = spring_on_[k];
-    laws_.clearance[k] = e.law == ElementLaw::Clearance;
+    laws_.spring[k] = spring_on_[k] ? e.stiffness_lb_per_in : 0.0;
+    laws_.clearance[k] = e.law == ElementLaw::Clearance ? 1.0 : 0.0;
     laws_.damping[k] = damper_on_[k] ? e.damping_lb_s_per_in : 0.0;
     laws_.coulomb[k] = damper_on_[k] ? e.coulomb_force_lb : 0.0;
     laws_.any_coulomb = laws_.any_coulomb || laws_.coulomb[k] != 0.0;
@@ -288,9 +288,9 @@ void ClosedFormModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>
   ++evaluations_;
   ev.q = q.head<kN>();
   ev.qd = qd.head<kN>();
-  ev.inputs = frozen ? *frozen : track_.at(t);
-  const auto u = packInputs(ev.inputs, false);
-  auto ud = packInputs(ev.inputs, true);
+  const RailInputs inputs = frozen ? *frozen : track_.at(t);
+  const auto u = packInputs(inputs, false);
+  auto ud = packInputs(inputs, true);
   if (frozen) ud.fill(0.0);
 
   generated::Trigonometry& T = ev.trig;   // every sine and cosine of this evaluation, once
@@ -298,37 +298,43 @@ void ClosedFormModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>
   eq_->deflections(ev.q.data(), u.data(), T, sym_, ev.g.data());
   eq_->deflectionRates(ev.q.data(), ev.qd.data(), ud.data(), T, sym_, ev.gdot.data(), ev.g_input_rate.data());
 
-  // The element laws over the arrays (no reductions in the loop: it vectorizes).
+  // The element laws over the arrays, branch-free (it vectorizes); the engaged flags are the
+  // channels' (completeForChannels)
   Eigen::Matrix<double, kNE, 1> F;  // total force of each element along its deflection
   const ElementLaws& L = laws_;
   for (int k = 0; k < kNE; ++k) {
     const double gk = ev.g[k];
-    const bool engaged = !L.clearance[k] || gk < 0.0;
-    ev.engaged[k] = engaged;
-    const double fs = engaged && L.spring_acts[k] ? L.stiffness[k] * gk : 0.0;
-    const double fd = 0.0 + L.damping[k] * ev.gdot[k];   // (0.0 +: a +0 force where no damper acts, as before)
+    const double engaged = (L.clearance[k] == 0.0) | (gk < 0.0) ? 1.0 : 0.0;   // (a product, not a branch)
+    // (+ 0.0: a +0 force where a spring or damper is masked or open, as an untouched 0 was before)
+    const double fs = engaged * (L.spring[k] * gk) + 0.0;
+    const double fd = L.damping[k] * ev.gdot[k] + 0.0;
     ev.spring_force_lb[k] = fs;
     ev.damper_force_lb[k] = fd;
+    F[k] = fs + fd;
   }
   if (L.any_coulomb)
     for (int k = 0; k < kNE; ++k)
-      if (L.coulomb[k] != 0.0)   // SGNFUN
-        ev.damper_force_lb[k] += L.coulomb[k] * std::tanh(ev.gdot[k] / coulomb_velocity_in_per_s_);
+      if (L.coulomb[k] != 0.0) {   // SGNFUN
+        const double fc = L.coulomb[k] * std::tanh(ev.gdot[k] / coulomb_velocity_in_per_s_);
+        ev.damper_force_lb[k] += fc;
+        F[k] += fc;
+      }
   using ElementVector = Eigen::Map<const Eigen::Matrix<double, kNE, 1>>;
-  const ElementVector fs(ev.spring_force_lb.data()), fd(ev.damper_force_lb.data());
   // d(E+V)/dt = sum (fs + fd) g_t - sum fd gdot  (docs/model.md "Energy balance")
-  ev.dissipated_power_in_lb_per_s = fd.dot(ElementVector(ev.gdot.data()));
+  ev.dissipated_power_in_lb_per_s = ElementVector(ev.damper_force_lb.data()).dot(ElementVector(ev.gdot.data()));
   ev.bristle_energy_in_lb = 0.0;
   if (wedges_.count() > 0) {   // friction_wedge: the bristle forces on their elements (WedgeStates)
     static constexpr std::array<double, WedgeStates::kWedges> kUnloaded{};
     std::array<double, kNE> fw{};
     const WedgeStates::Totals w = wedges_.evaluate(z ? z : kUnloaded.data(), ev.g.data(), ev.gdot.data(),
                                                    damper_on_.data(), fw.data(), ev.zdot.data());
-    for (int k = 0; k < kNE; ++k) ev.damper_force_lb[k] += fw[k];
+    for (int k = 0; k < kNE; ++k) {
+      ev.damper_force_lb[k] += fw[k];
+      F[k] += fw[k];
+    }
     ev.bristle_energy_in_lb = w.stored_energy_in_lb;   // the bristles' (docs/damping.md D4)
     ev.dissipated_power_in_lb_per_s += w.dissipated_power_in_lb_per_s;   // (their F v - dV/dt)
   }
-  F = fs + fd;
   ev.input_power_in_lb_per_s = F.dot(ElementVector(ev.g_input_rate.data()));
 
   Eigen::Matrix<double, kN, 1> Qf;   // -J^T F
@@ -343,10 +349,11 @@ void ClosedFormModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>
   ev.qdd = mass_blocks_.solve(M.data(), Qf - c);
 
   ev.kinetic_energy_in_lb = ev.potential_energy_in_lb = 0.0;
-  if (energies) addEnergies(ev);
+  if (energies) completeForChannels(ev);
 }
 
-void ClosedFormModel::addEnergies(Evaluation& ev) const {
+void ClosedFormModel::completeForChannels(Evaluation& ev) const {
+  for (int k = 0; k < kNE; ++k) ev.engaged[k] = laws_.clearance[k] == 0.0 || ev.g[k] < 0.0;
   ev.kinetic_energy_in_lb = 0.5 * mass_blocks_.quadraticForm(ev.mass.data(), ev.qd);
   double V = 0.0;   // the engaged springs, the bristles, gravity
   for (int k = 0; k < kNE; ++k)
@@ -419,7 +426,7 @@ void ClosedFormModel::channels(double t, const Eigen::VectorXd& y, std::vector<d
   // at a step's end the integrator has just evaluated the derivative there (first same as last)
   const bool reuse = holdsEvaluationAt(t, y);
   if (reuse)
-    addEnergies(last_);
+    completeForChannels(last_);
   else
     evaluate(t, y.head(kN), y.segment(kN, kN), scratch_, nullptr, bristles(y));
   const Evaluation& ev = reuse ? last_ : scratch_;

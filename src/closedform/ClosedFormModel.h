@@ -46,12 +46,11 @@ struct Element {
 
 /// Everything computed at one (t, y): forces, accelerations, energies.
 struct Evaluation {
-  RailInputs inputs;
   Eigen::Matrix<double, kN, 1> q, qd, qdd;
   std::array<double, kNE> g{}, gdot{}, g_input_rate{};
   std::array<double, kNE> spring_force_lb{};   // k delta g (0 for open clearances)
   std::array<double, kNE> damper_force_lb{};   // c gdot, F0 tanh(gdot/v) or the wedges' bristle forces
-  std::array<bool, kNE> engaged{};             // clearance closed (always true for springs)
+  std::array<bool, kNE> engaged{};             // clearance closed (always true for springs); with the energies
   double kinetic_energy_in_lb = 0.0;
   double potential_energy_in_lb = 0.0;         // springs + bristles + gravity
   double bristle_energy_in_lb = 0.0;           // the stick-slip wedges' stored energy (part of the above)
@@ -101,7 +100,8 @@ class ClosedFormModel : public Engine {
   /// Full evaluation at (t, q, qd) with the scenario's inputs at t, or, when
   /// `frozen` is given, with those inputs held still (zero rates); z: the wedges' bristle
   /// deflections (wedges().count() of them; nullptr: all 0, unloaded); without the kinetic and
-  /// potential energies (left 0) when `energies` is false (derivative(): only the channels need them).
+  /// potential energies (left 0) and the engaged flags (left as they were) when `energies` is
+  /// false (derivative(): only the channels need them).
   void evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& q,
                 const Eigen::Ref<const Eigen::VectorXd>& qd, Evaluation& ev,
                 const RailInputs* frozen = nullptr, const double* z = nullptr,
@@ -143,10 +143,11 @@ class ClosedFormModel : public Engine {
   std::array<bool, kNE> spring_on_{}, damper_on_{};
   /// The element laws as arrays, the audit's masks applied (rebuilt by setForceGroupEnabled):
   /// what evaluate()'s element loop reads, instead of the Element records with their names.
+  /// (All doubles, flags as 1/0, so that the loop vectorizes.)
   struct ElementLaws {
     std::array<double, kNE> stiffness{};    // k (the potential energy counts it even when masked)
-    std::array<bool, kNE> spring_acts{};    // the spring's force acts (spring_on_)
-    std::array<bool, kNE> clearance{};      // ElementLaw::Clearance: engaged while g < 0
+    std::array<double, kNE> spring{};       // k where the spring's force acts (spring_on_), else 0
+    std::array<double, kNE> clearance{};    // 1: ElementLaw::Clearance, engaged while g < 0; 0: a spring
     std::array<double, kNE> damping{};      // c where the damper acts, else 0
     std::array<double, kNE> coulomb{};      // F0 where the damper acts, else 0
     bool any_coulomb = false;
@@ -166,8 +167,9 @@ class ClosedFormModel : public Engine {
   /// channels and the witnesses where it has just evaluated the derivative (a step's end, first
   /// same as last), and gets them from it without a second evaluation.
   bool holdsEvaluationAt(double t, const Eigen::VectorXd& y) const;
-  /// The kinetic and potential energies of an evaluation (the channels').
-  void addEnergies(Evaluation& ev) const;
+  /// What only the channels need of an evaluation: the engaged flags, the kinetic and
+  /// potential energies.
+  void completeForChannels(Evaluation& ev) const;
   Evaluation last_;
   Evaluation scratch_;   // channels() elsewhere (e.g. mid-step), leaving last_ as it is
   double last_t_ = 0.0;
