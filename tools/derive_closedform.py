@@ -94,17 +94,31 @@ def time_derivative(expr):
 
 
 # ---------------------------------------------------------------- kinetic energy E
-def rotational_ke(Ix, Iy, Iz, psi, phi, alpha):
+def rotational_velocities(Ix, Iy, Iz, psi, phi, alpha):
     """App. A: inertial components of the angular velocity from the Euler angles,
     w1 = phid cos(psi) cos(alpha) + psid sin(alpha), w2 = psid cos(alpha) - phid cos(psi) sin(alpha),
-    w3 = phid sin(psi) + alphad, and E_rot = 1/2 (Ix w1^2 + Iy w2^2 + Iz w3^2) as printed."""
+    w3 = phid sin(psi) + alphad, each with its moment of inertia: [(Ix, w1), (Iy, w2), (Iz, w3)]."""
     psid = time_derivative(psi)
     phid = time_derivative(phi)
     alphad = time_derivative(alpha)
     w1 = phid * C(psi) * C(alpha) + psid * S(alpha)
     w2 = psid * C(alpha) - phid * C(psi) * S(alpha)
     w3 = phid * S(psi) + alphad
-    return sp.Rational(1, 2) * (Ix * w1**2 + Iy * w2**2 + Iz * w3**2)
+    return [(Ix, w1), (Iy, w2), (Iz, w3)]
+
+
+def translational_velocities(m, *coords):
+    return [(m, time_derivative(c_)) for c_ in coords]
+
+
+def kinetic_energy(components):
+    """E = 1/2 sum_k m_k v_k^2 of velocity components [(m_k, v_k)], each v_k linear in qd."""
+    return sum(sp.Rational(1, 2) * m_ * v_**2 for m_, v_ in components)
+
+
+def rotational_ke(Ix, Iy, Iz, psi, phi, alpha):
+    """E_rot = 1/2 (Ix w1^2 + Iy w2^2 + Iz w3^2) as printed (App. A)."""
+    return sp.Rational(1, 2) * sum(I_ * w_**2 for I_, w_ in rotational_velocities(Ix, Iy, Iz, psi, phi, alpha))
 
 
 def trans_ke(m, *coords):
@@ -121,6 +135,13 @@ E = (rotational_ke(Ix1, Iy1, Iz1, psi1, phi1, alpha1) + trans_ke(m1, x1, y1, z1)
      + rotational_ke(Ix4, Iy4, Iz4, psi4, phi4, alpha4) + trans_ke(m4, x4, z4)
      + rotational_ke(Ix5, Iy5, Iz5, psi5, phi5, alpha5) + trans_ke(m5, x5, z5)
      + trans_ke(m6, x6, y6, z6))
+# The same E as velocity components (the velocity terms are generated from them, derive())
+KE_COMPONENTS = (rotational_velocities(Ix1, Iy1, Iz1, psi1, phi1, alpha1) + translational_velocities(m1, x1, y1, z1)
+                 + rotational_velocities(Ix2, Iy2, Iz2, psi2, phi2, alpha2) + translational_velocities(m2, x2, z2)
+                 + rotational_velocities(Ix3, Iy3, Iz3, psi3, phi3, alpha3) + translational_velocities(m3, x3, z3)
+                 + rotational_velocities(Ix4, Iy4, Iz4, psi4, phi4, alpha4) + translational_velocities(m4, x4, z4)
+                 + rotational_velocities(Ix5, Iy5, Iz5, psi5, phi5, alpha5) + translational_velocities(m5, x5, z5)
+                 + translational_velocities(m6, x6, y6, z6))
 
 # ---------------------------------------------------------------- deflections of V and D
 # The paper's substitutions (App. A, before the equations of motion).
@@ -415,6 +436,7 @@ def corrected_kinetic_energy():
     The rotational terms stay the paper's: they agree with Simbody's at zero angles."""
     extra = 0
     corrections = []
+    components = list(KE_COMPONENTS)
     for i, (m, xp) in enumerate(((m2, x2), (m3, x3))):
         cg = BODIES_B[i][1]
         dx = sp.expand(T2(-cg[0]) - T2(xp))
@@ -423,7 +445,9 @@ def corrected_kinetic_energy():
         corrections.append(("bolster_%s_cg_longitudinal" % ("front" if i == 0 else "rear"), dy))
         # E_trans(corrected) - E_trans(paper) for this bolster
         extra += (trans_ke(m, xp + dx) - trans_ke(m, xp)) + trans_ke(m, dy)
-    return E + extra, corrections
+        components[components.index((m, time_derivative(xp)))] = (m, time_derivative(xp + dx))
+        components.append((m, time_derivative(dy)))
+    return E + extra, corrections, components
 
 
 def corrected_points():
@@ -439,9 +463,30 @@ def corrected_points():
 
 
 # ---------------------------------------------------------------- derivation
-def derive(E_, element_list, point_list):
-    """M, c of the kinetic energy E_; deflection Jacobians and input rates of the elements
-    [(name, symbol, g, term), ...]; Jacobians and convective terms of the points."""
+def velocity_terms(components):
+    """c of E = 1/2 sum_k m_k v_k^2 (v_k = sum_l A_kl qd_l) from the components, not expanded:
+    c_i = sum_k m_k (a_k A_ki + v_k (dA_ki/dt - dv_k/dq_i)), a_k = sum_l (dA_kl/dt) qd_l, the
+    velocity's rate at zero acceleration (d/dt dE/dqd_i = sum_k m_k (vdot_k A_ki + v_k dA_ki/dt)
+    and dE/dq_i = sum_k m_k v_k dv_k/dq_i). Each v_k and a_k stays one subexpression for the
+    common-subexpression pass: about half the operations of the expanded c."""
+    n = len(q)
+    c = [0] * n
+    for m_, v_ in components:
+        a_ = sum(sp.diff(v_, qj) * qdj for qj, qdj in zip(q, qd))
+        for i in range(n):
+            A = sp.diff(v_, qd[i])
+            R = sp.expand(sum(sp.diff(A, qj) * qdj for qj, qdj in zip(q, qd)) - sp.diff(v_, q[i]))
+            if A != 0:
+                c[i] += m_ * a_ * A
+            if R != 0:
+                c[i] += m_ * v_ * R
+    return c
+
+
+def derive(E_, components, element_list, point_list):
+    """M, c of the kinetic energy E_ (and c again from its velocity components, as generated);
+    deflection Jacobians and input rates of the elements [(name, symbol, g, term), ...];
+    Jacobians and convective terms of the points."""
     n = len(q)
     # E is homogeneous quadratic in qd: M = d2E/dqd2.
     dE_dqd = [sp.diff(E_, v) for v in qd]
@@ -454,6 +499,11 @@ def derive(E_, element_list, point_list):
     # check that E = 1/2 qd^T M qd exactly (no terms linear in qd)
     qdv = sp.Matrix(qd)
     assert sp.expand((qdv.T * M * qdv)[0] / 2 - sp.expand(E_)) == 0
+    # the velocity components are E's, and the c generated from them is the c above
+    assert sp.expand(kinetic_energy(components) - E_) == 0
+    c_components = velocity_terms(components)
+    for i in range(n):
+        assert sp.expand(c_components[i] - c[i]) == 0, "velocity term %d" % i
     elements = []
     for name, sym, g, term in element_list:
         J = [sp.diff(g, v) for v in q]
@@ -464,7 +514,7 @@ def derive(E_, element_list, point_list):
         J = [sp.diff(pos, v) for v in q]
         conv = sp.expand(sum(time_derivative(Jj) * qd[j] for j, Jj in enumerate(J)))
         points.append((name, pos, J, conv))
-    return M, c, elements, points
+    return M, c, c_components, elements, points
 
 
 def cxx(expr):
@@ -784,15 +834,15 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--check", action="store_true", help="fail if the committed files are stale")
     args = ap.parse_args()
-    M, c, elements, points = derive(E, ELEMENTS, POINTS)
+    M, c, c_gen, elements, points = derive(E, KE_COMPONENTS, ELEMENTS, POINTS)
     corrected = corrected_elements()
-    E_c, kin_corr = corrected_kinetic_energy()
-    Mc, cc, elements_c, points_c = derive(E_c, [(n_, s_, g_, t_) for n_, s_, g_, t_, _ in corrected],
+    E_c, kin_corr, components_c = corrected_kinetic_energy()
+    Mc, cc, cc_gen, elements_c, points_c = derive(E_c, components_c, [(n_, s_, g_, t_) for n_, s_, g_, t_, _ in corrected],
                                           corrected_points())
     files = {
-        CPP_OUT: generate_cpp(M, c, elements, points, "paper"),
+        CPP_OUT: generate_cpp(M, c_gen, elements, points, "paper"),
         CPP_OUT.replace("PaperEquations.cpp", "CorrectedEquations.cpp"):
-            generate_cpp(Mc, cc, elements_c, points_c, "corrected"),
+            generate_cpp(Mc, cc_gen, elements_c, points_c, "corrected"),
         CPP_OUT.replace(".cpp", ".h"): generate_header(elements, points),
         MD_OUT: generate_markdown(M, c, elements),
         MD_OUT.replace("derived-equations.md", "derived-corrections.md"):
