@@ -58,6 +58,9 @@ class MassBlocks {
   std::vector<int> index_;    // the coordinates of block k: index_[start_[k] .. start_[k + 1])
   std::vector<int> start_;
   std::vector<int> offset_;   // where block k starts in the packed values
+  // the blocks of one coordinate (their coordinate and packed value), then the others' indices:
+  // the solve and the quadratic form take the single ones in one tight loop
+  std::vector<int> single_coordinate_, single_offset_, coupled_blocks_;
 };
 
 }  // namespace railcar::closedform
