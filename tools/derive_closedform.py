@@ -533,6 +533,20 @@ def emit_block(assignments, indent="  ", write_zeros=False):
     return "\n".join(lines)
 
 
+def grouped_by_coefficient(pairs):
+    """sum_k a_k F_k with the terms of the a_k collected: sum over each distinct term t of
+    t (sum of n_k F_k), n_k its numeric factor in a_k. Many elements share a lever arm (e cos psi1
+    for the four center-plate springs, up to sign): one product per arm, not one per element."""
+    groups = {}
+    for a, F in pairs:
+        for term in sp.Add.make_args(sp.expand(a)):
+            if term == 0:
+                continue
+            num, rest = term.as_coeff_Mul()
+            groups.setdefault(rest, []).append(num * F)
+    return sp.Add(*[rest * sp.Add(*fs) for rest, fs in groups.items()])
+
+
 def unpack(indent="  "):
     lines = []
     for i, n_ in enumerate(Q_NAMES):
@@ -662,7 +676,7 @@ def generate_cpp(M, c, elements, points, variant):
               "                     const PaperSymbols& p, double* gdot, double* g_input_rate) {"],
              unpack(), unpack_trig(), unpack_qd(), unpack_params(), ud_locals, emit_block(assigns, write_zeros=True))
     Fs = sp.symbols("F0:%d" % ne, real=True)
-    assigns = [("Q[%d]" % j, -sp.Add(*[el[3][j] * Fs[k] for k, el in enumerate(elements) if el[3][j] != 0]))
+    assigns = [("Q[%d]" % j, -grouped_by_coefficient([(el[3][j], Fs[k]) for k, el in enumerate(elements)]))
                for j in range(n)]
     function(["void elementForces(const double* q, const Trigonometry& T, const PaperSymbols& p, const double* F,",
               "                   double* Q) {"],
