@@ -353,14 +353,17 @@ void ClosedFormModel::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>
 }
 
 void ClosedFormModel::completeForChannels(Evaluation& ev) const {
+  // (branch-free, summed by Eigen: vectorized)
+  Eigen::Matrix<double, kNE, 1> spring_energy;
+  for (int k = 0; k < kNE; ++k) {
+    const double gk = ev.g[k];
+    spring_energy[k] = ((laws_.clearance[k] == 0.0) | (gk < 0.0) ? 0.5 : 0.0) * (laws_.stiffness[k] * gk * gk);
+  }
   for (int k = 0; k < kNE; ++k) ev.engaged[k] = laws_.clearance[k] == 0.0 || ev.g[k] < 0.0;
   ev.kinetic_energy_in_lb = 0.5 * mass_blocks_.quadraticForm(ev.mass.data(), ev.qd);
-  double V = 0.0;   // the engaged springs, the bristles, gravity
-  for (int k = 0; k < kNE; ++k)
-    if (ev.engaged[k]) V += 0.5 * laws_.stiffness[k] * ev.g[k] * ev.g[k];
-  V += ev.bristle_energy_in_lb;
-  for (int i = 0; i < kN; ++i) V += weight_on_coordinate_lb_[i] * ev.q[i];
-  ev.potential_energy_in_lb = V;
+  // the engaged springs, the bristles, gravity
+  ev.potential_energy_in_lb = spring_energy.sum() + ev.bristle_energy_in_lb +
+                              Eigen::Map<const Eigen::Matrix<double, kN, 1>>(weight_on_coordinate_lb_.data()).dot(ev.q);
 }
 
 Eigen::Matrix<double, kN, 1> ClosedFormModel::generalizedForces(const Evaluation& ev) const {
