@@ -14,13 +14,16 @@ not transcribed: this script derives them with sympy and writes
 
 Structure of the model (see docs/model.md):
   * E = 1/2 qd^T M(q) qd; the generator emits M(q) and the velocity terms
-    c(q, qd) = (d/dq (dE/dqd)) qd - dE/dq, so that M qdd + c = Q.
+    c(q, qd) = (d/dq (dE/dqd)) qd - dE/dq, so that M qdd + c = Q; c is generated
+    from E's velocity components (E = 1/2 sum m_k v_k^2, velocity_terms()), not
+    expanded, and asserted equal to the expanded c.
   * Every spring, clearance spring and damper of V and D acts on a scalar
     "deflection" g_e(q, u) that is linear in the sines of the angles, exactly as
     the paper writes it (its substitutions SAA, SCE, ...); the generator emits
     g_e, its rate gdot_e = dg_e/dq qd + dg_e/du udot, the explicit input rate
     dg_e/du * udot, and the generalized forces -sum_e F_e dg_e/dq of given element
-    forces, all from the non-zeros of the Jacobian (never stored). The C++
+    forces, all from the non-zeros of the Jacobian (never stored; the forces with
+    the shared lever arms collected, grouped_by_coefficient()). The C++
     element laws (linear, clearance, viscous, Coulomb) act on g_e and gdot_e:
     V_e = 1/2 k_e g_e^2 (times delta_e for clearances),
     D_e = 1/2 c_e gdot_e^2, so Q_e = -(k_e delta_e g_e + c_e gdot_e) dg_e/dq.
@@ -97,7 +100,8 @@ def time_derivative(expr):
 def rotational_velocities(Ix, Iy, Iz, psi, phi, alpha):
     """App. A: inertial components of the angular velocity from the Euler angles,
     w1 = phid cos(psi) cos(alpha) + psid sin(alpha), w2 = psid cos(alpha) - phid cos(psi) sin(alpha),
-    w3 = phid sin(psi) + alphad, each with its moment of inertia: [(Ix, w1), (Iy, w2), (Iz, w3)]."""
+    w3 = phid sin(psi) + alphad, each with its moment of inertia: [(Ix, w1), (Iy, w2), (Iz, w3)]
+    (E_rot = 1/2 (Ix w1^2 + Iy w2^2 + Iz w3^2) as printed)."""
     psid = time_derivative(psi)
     phid = time_derivative(phi)
     alphad = time_derivative(alpha)
@@ -116,11 +120,6 @@ def kinetic_energy(components):
     return sum(sp.Rational(1, 2) * m_ * v_**2 for m_, v_ in components)
 
 
-def rotational_ke(Ix, Iy, Iz, psi, phi, alpha):
-    """E_rot = 1/2 (Ix w1^2 + Iy w2^2 + Iz w3^2) as printed (App. A)."""
-    return sp.Rational(1, 2) * sum(I_ * w_**2 for I_, w_ in rotational_velocities(Ix, Iy, Iz, psi, phi, alpha))
-
-
 def trans_ke(m, *coords):
     return sp.Rational(1, 2) * m * sum(time_derivative(c)**2 for c in coords)
 
@@ -129,19 +128,13 @@ def trans_ke(m, *coords):
 x2 = x1 - r1 * S(psi1) - d1 * S(alpha1)
 x3 = x1 - r1 * S(psi1) + d1 * S(alpha1)
 
-E = (rotational_ke(Ix1, Iy1, Iz1, psi1, phi1, alpha1) + trans_ke(m1, x1, y1, z1)
-     + rotational_ke(Ix2, Iy2, Iz2, psi2, phi2, alpha2) + trans_ke(m2, x2, z2)
-     + rotational_ke(Ix3, Iy3, Iz3, psi3, phi3, alpha3) + trans_ke(m3, x3, z3)
-     + rotational_ke(Ix4, Iy4, Iz4, psi4, phi4, alpha4) + trans_ke(m4, x4, z4)
-     + rotational_ke(Ix5, Iy5, Iz5, psi5, phi5, alpha5) + trans_ke(m5, x5, z5)
-     + trans_ke(m6, x6, y6, z6))
-# The same E as velocity components (the velocity terms are generated from them, derive())
 KE_COMPONENTS = (rotational_velocities(Ix1, Iy1, Iz1, psi1, phi1, alpha1) + translational_velocities(m1, x1, y1, z1)
                  + rotational_velocities(Ix2, Iy2, Iz2, psi2, phi2, alpha2) + translational_velocities(m2, x2, z2)
                  + rotational_velocities(Ix3, Iy3, Iz3, psi3, phi3, alpha3) + translational_velocities(m3, x3, z3)
                  + rotational_velocities(Ix4, Iy4, Iz4, psi4, phi4, alpha4) + translational_velocities(m4, x4, z4)
                  + rotational_velocities(Ix5, Iy5, Iz5, psi5, phi5, alpha5) + translational_velocities(m5, x5, z5)
                  + translational_velocities(m6, x6, y6, z6))
+E = kinetic_energy(KE_COMPONENTS)
 
 # ---------------------------------------------------------------- deflections of V and D
 # The paper's substitutions (App. A, before the equations of motion).
