@@ -1,6 +1,8 @@
 #include "core/SinCos.h"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #if defined(__x86_64__) && defined(__GLIBC__)
 #include <immintrin.h>
@@ -8,6 +10,22 @@
 #endif
 
 namespace railcar {
+
+namespace {
+
+void sinCos1(const double* x, int n, double* s, double* c) {
+  for (int i = 0; i < n; ++i) {
+    s[i] = std::sin(x[i]);
+    c[i] = std::cos(x[i]);
+  }
+}
+
+[[noreturn]] void noSuchWidth(int width) {
+  throw std::invalid_argument("sinCosWithWidth: width " + std::to_string(width) +
+                              " is not available here (1, 2 with libmvec, 4 with libmvec and AVX2)");
+}
+
+}  // namespace
 
 #ifdef RAILCAR_LIBMVEC
 
@@ -71,16 +89,27 @@ void sinCos(const double* x, int n, double* s, double* c) {
 
 int sinCosWidth() { return kAvx2 ? 4 : 2; }
 
-#else
-
-void sinCos(const double* x, int n, double* s, double* c) {
-  for (int i = 0; i < n; ++i) {
-    s[i] = std::sin(x[i]);
-    c[i] = std::cos(x[i]);
-  }
+void sinCosWithWidth(int width, const double* x, int n, double* s, double* c) {
+  if (width == 1)
+    sinCos1(x, n, s, c);
+  else if (width == 2)
+    sinCos2(x, n, s, c);
+  else if (width == 4 && kAvx2)
+    sinCos4(x, n, s, c);
+  else
+    noSuchWidth(width);
 }
 
+#else
+
+void sinCos(const double* x, int n, double* s, double* c) { sinCos1(x, n, s, c); }
+
 int sinCosWidth() { return 1; }
+
+void sinCosWithWidth(int width, const double* x, int n, double* s, double* c) {
+  if (width != 1) noSuchWidth(width);
+  sinCos1(x, n, s, c);
+}
 
 #endif
 

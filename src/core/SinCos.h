@@ -6,8 +6,9 @@
 //
 // Accuracy: glibc documents libmvec's functions to within 4 ulp; measured over |x| <= 0.1 rad
 // (the model's angles are below 0.05) against long double: sin 0.8 ulp, cos 3.5 ulp at most,
-// std::sin/std::cos 0.5 ulp (docs/performance.md, issue 16 fourth pass). Width: 4 angles per
-// call (AVX2) where the CPU has AVX2, else 2 (SSE2, the baseline x86-64 the build targets);
+// std::sin/std::cos 0.5 ulp (docs/performance.md, issue 16 fourth pass; tests/core/SinCos_test.cpp
+// checks every width this CPU has, through sinCosWithWidth). Width: 4 angles per call (AVX2)
+// where the CPU has AVX2, else 2 (SSE2, the baseline x86-64 the build targets);
 // the choice is made once per process, so a run's results do not depend on n or on where an
 // angle sits in x, but may differ in the last bits from one CPU to another (as libm's own
 // scalar functions do, which also pick an implementation by CPU). Elsewhere than x86-64 glibc:
@@ -19,5 +20,10 @@ void sinCos(const double* x, int n, double* s, double* c);
 
 /// The number of angles evaluated per call on this CPU (4, 2, or 1 without libmvec).
 int sinCosWidth();
+
+/// sinCos with a given width, for the tests: 1 (std::sin, std::cos), 2 (libmvec SSE2), or 4 (libmvec
+/// AVX2, only where sinCosWidth() is 4); another width, or one this CPU or build lacks, throws
+/// std::invalid_argument.
+void sinCosWithWidth(int width, const double* x, int n, double* s, double* c);
 
 }  // namespace railcar

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -19,22 +20,31 @@ double ulps(double a, long double exact) {
   return static_cast<double>(std::fabs(static_cast<long double>(a) - exact) / spacing);
 }
 
+/// The widths this machine can run: 1, and 2 and 4 where available.
+std::vector<int> widths() {
+  std::vector<int> w{1};
+  if (sinCosWidth() >= 2) w.push_back(2);
+  if (sinCosWidth() == 4) w.push_back(4);
+  return w;
+}
+
 TEST(SinCos, WithinFourUlpOfTheExactValues) {
   std::mt19937_64 random(16);
-  for (const double range : {1e-6, 1e-2, 0.1, 1.0, 4.0}) {
-    std::uniform_real_distribution<double> angle(-range, range);
-    std::vector<double> x(15), s(15), c(15);
-    double worst = 0.0;
-    for (int trial = 0; trial < 2000; ++trial) {
-      for (double& v : x) v = angle(random);
-      sinCos(x.data(), 15, s.data(), c.data());
-      for (int i = 0; i < 15; ++i) {
-        worst = std::fmax(worst, ulps(s[i], sinl(static_cast<long double>(x[i]))));
-        worst = std::fmax(worst, ulps(c[i], cosl(static_cast<long double>(x[i]))));
+  for (const int width : widths())
+    for (const double range : {1e-6, 1e-2, 0.1, 1.0, 4.0}) {
+      std::uniform_real_distribution<double> angle(-range, range);
+      std::vector<double> x(15), s(15), c(15);
+      double worst = 0.0;
+      for (int trial = 0; trial < 1000; ++trial) {
+        for (double& v : x) v = angle(random);
+        sinCosWithWidth(width, x.data(), 15, s.data(), c.data());
+        for (int i = 0; i < 15; ++i) {
+          worst = std::fmax(worst, ulps(s[i], sinl(static_cast<long double>(x[i]))));
+          worst = std::fmax(worst, ulps(c[i], cosl(static_cast<long double>(x[i]))));
+        }
       }
+      EXPECT_LE(worst, 4.0) << "width " << width << ", |x| <= " << range;
     }
-    EXPECT_LE(worst, 4.0) << "|x| <= " << range;
-  }
   double s0, c0;
   const double zero = 0.0;
   sinCos(&zero, 1, &s0, &c0);
@@ -45,18 +55,26 @@ TEST(SinCos, WithinFourUlpOfTheExactValues) {
 TEST(SinCos, AnAnglesValueDoesNotDependOnTheCountOrItsPlace) {
   std::vector<double> x(17);
   for (int i = 0; i < 17; ++i) x[i] = 0.01 * (i - 8) + 1e-4 * i * i;
-  std::vector<double> s_all(17), c_all(17);
-  sinCos(x.data(), 17, s_all.data(), c_all.data());
-  for (int n = 1; n <= 17; ++n)
-    for (int start = 0; start + n <= 17; start += 3) {
-      std::vector<double> s(n), c(n);
-      sinCos(x.data() + start, n, s.data(), c.data());
-      for (int i = 0; i < n; ++i) {
-        EXPECT_EQ(s[i], s_all[start + i]) << "n " << n << " start " << start << " i " << i;
-        EXPECT_EQ(c[i], c_all[start + i]) << "n " << n << " start " << start << " i " << i;
+  for (const int width : widths()) {
+    std::vector<double> s_all(17), c_all(17);
+    sinCosWithWidth(width, x.data(), 17, s_all.data(), c_all.data());
+    for (int n = 1; n <= 17; ++n)
+      for (int start = 0; start + n <= 17; start += 3) {
+        std::vector<double> s(n), c(n);
+        sinCosWithWidth(width, x.data() + start, n, s.data(), c.data());
+        for (int i = 0; i < n; ++i) {
+          EXPECT_EQ(s[i], s_all[start + i]) << "width " << width << " n " << n << " start " << start << " i " << i;
+          EXPECT_EQ(c[i], c_all[start + i]) << "width " << width << " n " << n << " start " << start << " i " << i;
+        }
       }
-    }
-  EXPECT_TRUE(sinCosWidth() == 1 || sinCosWidth() == 2 || sinCosWidth() == 4);
+  }
+  // sinCos is the widest this CPU has
+  std::vector<double> s(17), c(17), s_w(17), c_w(17);
+  sinCos(x.data(), 17, s.data(), c.data());
+  sinCosWithWidth(sinCosWidth(), x.data(), 17, s_w.data(), c_w.data());
+  EXPECT_EQ(s, s_w);
+  EXPECT_EQ(c, c_w);
+  EXPECT_THROW(sinCosWithWidth(3, x.data(), 1, s.data(), c.data()), std::invalid_argument);
 }
 
 }  // namespace
