@@ -14,13 +14,16 @@ not transcribed: this script derives them with sympy and writes
 
 Structure of the model (see docs/model.md):
   * E = 1/2 qd^T M(q) qd; the generator emits M(q) and the velocity terms
-    c(q, qd) = (d/dq (dE/dqd)) qd - dE/dq, so that M qdd + c = Q.
+    c(q, qd) = (d/dq (dE/dqd)) qd - dE/dq, so that M qdd + c = Q; c is generated
+    from E's velocity components (E = 1/2 sum m_k v_k^2, velocity_terms()), not
+    expanded, and asserted equal to the expanded c.
   * Every spring, clearance spring and damper of V and D acts on a scalar
     "deflection" g_e(q, u) that is linear in the sines of the angles, exactly as
     the paper writes it (its substitutions SAA, SCE, ...); the generator emits
     g_e, its rate gdot_e = dg_e/dq qd + dg_e/du udot, the explicit input rate
     dg_e/du * udot, and the generalized forces -sum_e F_e dg_e/dq of given element
-    forces, all from the non-zeros of the Jacobian (never stored). The C++
+    forces, all from the non-zeros of the Jacobian (never stored; the forces with
+    the shared lever arms collected, grouped_by_coefficient()). The C++
     element laws (linear, clearance, viscous, Coulomb) act on g_e and gdot_e:
     V_e = 1/2 k_e g_e^2 (times delta_e for clearances),
     D_e = 1/2 c_e gdot_e^2, so Q_e = -(k_e delta_e g_e + c_e gdot_e) dg_e/dq.
@@ -28,7 +31,7 @@ Structure of the model (see docs/model.md):
     acceleration J qdd + (dJ/dt) qd is emitted.
   * Cost per evaluation (issue 16, docs/performance.md): every function reads the
     sines and cosines of the 15 angles from one table (trigonometry(), once per
-    evaluation); M is written block by block (the connected components of its
+    evaluation, by glibc's vector sin/cos: core/SinCos.h); M is written block by block (the connected components of its
     pattern, emitted as tables for closedform/MassBlocks).
 
 Usage: derive_closedform.py            regenerate the files
@@ -94,17 +97,27 @@ def time_derivative(expr):
 
 
 # ---------------------------------------------------------------- kinetic energy E
-def rotational_ke(Ix, Iy, Iz, psi, phi, alpha):
+def rotational_velocities(Ix, Iy, Iz, psi, phi, alpha):
     """App. A: inertial components of the angular velocity from the Euler angles,
     w1 = phid cos(psi) cos(alpha) + psid sin(alpha), w2 = psid cos(alpha) - phid cos(psi) sin(alpha),
-    w3 = phid sin(psi) + alphad, and E_rot = 1/2 (Ix w1^2 + Iy w2^2 + Iz w3^2) as printed."""
+    w3 = phid sin(psi) + alphad, each with its moment of inertia: [(Ix, w1), (Iy, w2), (Iz, w3)]
+    (E_rot = 1/2 (Ix w1^2 + Iy w2^2 + Iz w3^2) as printed)."""
     psid = time_derivative(psi)
     phid = time_derivative(phi)
     alphad = time_derivative(alpha)
     w1 = phid * C(psi) * C(alpha) + psid * S(alpha)
     w2 = psid * C(alpha) - phid * C(psi) * S(alpha)
     w3 = phid * S(psi) + alphad
-    return sp.Rational(1, 2) * (Ix * w1**2 + Iy * w2**2 + Iz * w3**2)
+    return [(Ix, w1), (Iy, w2), (Iz, w3)]
+
+
+def translational_velocities(m, *coords):
+    return [(m, time_derivative(c_)) for c_ in coords]
+
+
+def kinetic_energy(components):
+    """E = 1/2 sum_k m_k v_k^2 of velocity components [(m_k, v_k)], each v_k linear in qd."""
+    return sum(sp.Rational(1, 2) * m_ * v_**2 for m_, v_ in components)
 
 
 def trans_ke(m, *coords):
@@ -115,12 +128,13 @@ def trans_ke(m, *coords):
 x2 = x1 - r1 * S(psi1) - d1 * S(alpha1)
 x3 = x1 - r1 * S(psi1) + d1 * S(alpha1)
 
-E = (rotational_ke(Ix1, Iy1, Iz1, psi1, phi1, alpha1) + trans_ke(m1, x1, y1, z1)
-     + rotational_ke(Ix2, Iy2, Iz2, psi2, phi2, alpha2) + trans_ke(m2, x2, z2)
-     + rotational_ke(Ix3, Iy3, Iz3, psi3, phi3, alpha3) + trans_ke(m3, x3, z3)
-     + rotational_ke(Ix4, Iy4, Iz4, psi4, phi4, alpha4) + trans_ke(m4, x4, z4)
-     + rotational_ke(Ix5, Iy5, Iz5, psi5, phi5, alpha5) + trans_ke(m5, x5, z5)
-     + trans_ke(m6, x6, y6, z6))
+KE_COMPONENTS = (rotational_velocities(Ix1, Iy1, Iz1, psi1, phi1, alpha1) + translational_velocities(m1, x1, y1, z1)
+                 + rotational_velocities(Ix2, Iy2, Iz2, psi2, phi2, alpha2) + translational_velocities(m2, x2, z2)
+                 + rotational_velocities(Ix3, Iy3, Iz3, psi3, phi3, alpha3) + translational_velocities(m3, x3, z3)
+                 + rotational_velocities(Ix4, Iy4, Iz4, psi4, phi4, alpha4) + translational_velocities(m4, x4, z4)
+                 + rotational_velocities(Ix5, Iy5, Iz5, psi5, phi5, alpha5) + translational_velocities(m5, x5, z5)
+                 + translational_velocities(m6, x6, y6, z6))
+E = kinetic_energy(KE_COMPONENTS)
 
 # ---------------------------------------------------------------- deflections of V and D
 # The paper's substitutions (App. A, before the equations of motion).
@@ -415,6 +429,7 @@ def corrected_kinetic_energy():
     The rotational terms stay the paper's: they agree with Simbody's at zero angles."""
     extra = 0
     corrections = []
+    components = list(KE_COMPONENTS)
     for i, (m, xp) in enumerate(((m2, x2), (m3, x3))):
         cg = BODIES_B[i][1]
         dx = sp.expand(T2(-cg[0]) - T2(xp))
@@ -423,7 +438,9 @@ def corrected_kinetic_energy():
         corrections.append(("bolster_%s_cg_longitudinal" % ("front" if i == 0 else "rear"), dy))
         # E_trans(corrected) - E_trans(paper) for this bolster
         extra += (trans_ke(m, xp + dx) - trans_ke(m, xp)) + trans_ke(m, dy)
-    return E + extra, corrections
+        components[components.index((m, time_derivative(xp)))] = (m, time_derivative(xp + dx))
+        components.append((m, time_derivative(dy)))
+    return E + extra, corrections, components
 
 
 def corrected_points():
@@ -439,9 +456,30 @@ def corrected_points():
 
 
 # ---------------------------------------------------------------- derivation
-def derive(E_, element_list, point_list):
-    """M, c of the kinetic energy E_; deflection Jacobians and input rates of the elements
-    [(name, symbol, g, term), ...]; Jacobians and convective terms of the points."""
+def velocity_terms(components):
+    """c of E = 1/2 sum_k m_k v_k^2 (v_k = sum_l A_kl qd_l) from the components, not expanded:
+    c_i = sum_k m_k (a_k A_ki + v_k (dA_ki/dt - dv_k/dq_i)), a_k = sum_l (dA_kl/dt) qd_l, the
+    velocity's rate at zero acceleration (d/dt dE/dqd_i = sum_k m_k (vdot_k A_ki + v_k dA_ki/dt)
+    and dE/dq_i = sum_k m_k v_k dv_k/dq_i). Each v_k and a_k stays one subexpression for the
+    common-subexpression pass: about half the operations of the expanded c."""
+    n = len(q)
+    c = [0] * n
+    for m_, v_ in components:
+        a_ = sum(sp.diff(v_, qj) * qdj for qj, qdj in zip(q, qd))
+        for i in range(n):
+            A = sp.diff(v_, qd[i])
+            R = sp.expand(sum(sp.diff(A, qj) * qdj for qj, qdj in zip(q, qd)) - sp.diff(v_, q[i]))
+            if A != 0:
+                c[i] += m_ * a_ * A
+            if R != 0:
+                c[i] += m_ * v_ * R
+    return c
+
+
+def derive(E_, components, element_list, point_list):
+    """M, c of the kinetic energy E_ (and c again from its velocity components, as generated);
+    deflection Jacobians and input rates of the elements [(name, symbol, g, term), ...];
+    Jacobians and convective terms of the points."""
     n = len(q)
     # E is homogeneous quadratic in qd: M = d2E/dqd2.
     dE_dqd = [sp.diff(E_, v) for v in qd]
@@ -454,6 +492,11 @@ def derive(E_, element_list, point_list):
     # check that E = 1/2 qd^T M qd exactly (no terms linear in qd)
     qdv = sp.Matrix(qd)
     assert sp.expand((qdv.T * M * qdv)[0] / 2 - sp.expand(E_)) == 0
+    # the velocity components are E's, and the c generated from them is the c above
+    assert sp.expand(kinetic_energy(components) - E_) == 0
+    c_components = velocity_terms(components)
+    for i in range(n):
+        assert sp.expand(c_components[i] - c[i]) == 0, "velocity term %d" % i
     elements = []
     for name, sym, g, term in element_list:
         J = [sp.diff(g, v) for v in q]
@@ -464,7 +507,7 @@ def derive(E_, element_list, point_list):
         J = [sp.diff(pos, v) for v in q]
         conv = sp.expand(sum(time_derivative(Jj) * qd[j] for j, Jj in enumerate(J)))
         points.append((name, pos, J, conv))
-    return M, c, elements, points
+    return M, c, c_components, elements, points
 
 
 def cxx(expr):
@@ -481,6 +524,20 @@ def emit_block(assignments, indent="  ", write_zeros=False):
         if r != 0 or write_zeros:
             lines.append(indent + "%s = %s;" % (lhs, cxx(r) if r != 0 else "0.0"))
     return "\n".join(lines)
+
+
+def grouped_by_coefficient(pairs):
+    """sum_k a_k F_k with the terms of the a_k collected: sum over each distinct term t of
+    t (sum of n_k F_k), n_k its numeric factor in a_k. Many elements share a lever arm (e cos psi1
+    for the four center-plate springs, up to sign): one product per arm, not one per element."""
+    groups = {}
+    for a, F in pairs:
+        for term in sp.Add.make_args(sp.expand(a)):
+            if term == 0:
+                continue
+            num, rest = term.as_coeff_Mul()
+            groups.setdefault(rest, []).append(num * F)
+    return sp.Add(*[rest * sp.Add(*fs) for rest, fs in groups.items()])
 
 
 def unpack(indent="  "):
@@ -539,6 +596,9 @@ def generate_cpp(M, c, elements, points, variant):
     out.append('#include "closedform/generated/PaperEquations.h"')
     out.append("")
     out.append("#include <cmath>")
+    if variant == "paper":
+        out.append("")
+        out.append('#include "core/SinCos.h"')
     out.append("")
     out.append("namespace railcar::closedform::generated {")
     out.append("")
@@ -561,13 +621,10 @@ def generate_cpp(M, c, elements, points, variant):
     # mass matrix
     if variant == "paper":
         out.append("void trigonometry(const double* q, Trigonometry& T) {")
-        # the angles as locals first: a store to T could alias q, and the compiler pairs the
-        # sin and cos of one local into one sincos call
-        for i, a in enumerate(ANGLE_NAMES):
-            out.append("  const double %s = q[%d];" % (a, Q_NAMES.index(a)))
-        for i, a in enumerate(ANGLE_NAMES):
-            out.append("  T.s[%d] = std::sin(%s);" % (i, a))
-            out.append("  T.c[%d] = std::cos(%s);" % (i, a))
+        # the angles gathered, then all their sines and cosines by the vector library, several
+        # angles per call (core/SinCos.h)
+        out.append("  const double angles[kNumAngles] = {%s};" % ", ".join("q[%d]" % Q_NAMES.index(a) for a in ANGLE_NAMES))
+        out.append("  railcar::sinCos(angles, kNumAngles, T.s, T.c);")
         out.append("}")
         out.append("")
     out.append("namespace %s {" % variant)
@@ -612,7 +669,7 @@ def generate_cpp(M, c, elements, points, variant):
               "                     const PaperSymbols& p, double* gdot, double* g_input_rate) {"],
              unpack(), unpack_trig(), unpack_qd(), unpack_params(), ud_locals, emit_block(assigns, write_zeros=True))
     Fs = sp.symbols("F0:%d" % ne, real=True)
-    assigns = [("Q[%d]" % j, -sp.Add(*[el[3][j] * Fs[k] for k, el in enumerate(elements) if el[3][j] != 0]))
+    assigns = [("Q[%d]" % j, -grouped_by_coefficient([(el[3][j], Fs[k]) for k, el in enumerate(elements)]))
                for j in range(n)]
     function(["void elementForces(const double* q, const Trigonometry& T, const PaperSymbols& p, const double* F,",
               "                   double* Q) {"],
@@ -660,7 +717,8 @@ def generate_header(elements, points):
         "};",
         "",
         "/// The sines and cosines of the %d rotation angles (%s), in that order: computed once" % (len(ANGLE_NAMES), ", ".join(ANGLE_NAMES[:3]) + ", ..."),
-        "/// per evaluation by trigonometry() and read by every function below.",
+        "/// per evaluation by trigonometry() (glibc's vector sin and cos, core/SinCos.h) and read by",
+        "/// every function below.",
         "inline constexpr int kNumAngles = %d;" % len(ANGLE_NAMES),
         "struct Trigonometry {",
         "  double s[kNumAngles];",
@@ -783,15 +841,15 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--check", action="store_true", help="fail if the committed files are stale")
     args = ap.parse_args()
-    M, c, elements, points = derive(E, ELEMENTS, POINTS)
+    M, c, c_gen, elements, points = derive(E, KE_COMPONENTS, ELEMENTS, POINTS)
     corrected = corrected_elements()
-    E_c, kin_corr = corrected_kinetic_energy()
-    Mc, cc, elements_c, points_c = derive(E_c, [(n_, s_, g_, t_) for n_, s_, g_, t_, _ in corrected],
+    E_c, kin_corr, components_c = corrected_kinetic_energy()
+    Mc, cc, cc_gen, elements_c, points_c = derive(E_c, components_c, [(n_, s_, g_, t_) for n_, s_, g_, t_, _ in corrected],
                                           corrected_points())
     files = {
-        CPP_OUT: generate_cpp(M, c, elements, points, "paper"),
+        CPP_OUT: generate_cpp(M, c_gen, elements, points, "paper"),
         CPP_OUT.replace("PaperEquations.cpp", "CorrectedEquations.cpp"):
-            generate_cpp(Mc, cc, elements_c, points_c, "corrected"),
+            generate_cpp(Mc, cc_gen, elements_c, points_c, "corrected"),
         CPP_OUT.replace(".cpp", ".h"): generate_header(elements, points),
         MD_OUT: generate_markdown(M, c, elements),
         MD_OUT.replace("derived-equations.md", "derived-corrections.md"):
