@@ -20,6 +20,11 @@ void TimeSeries::append(double time_s, const std::vector<double>& values) {
   for (std::size_t i = 0; i < values.size(); ++i) columns_[i].push_back(values[i]);
 }
 
+void TimeSeries::reserve(std::size_t samples) {
+  time_.reserve(samples);
+  for (auto& c : columns_) c.reserve(samples);
+}
+
 const std::vector<double>& TimeSeries::column(const std::string& name) const {
   auto it = index_.find(name);
   if (it == index_.end()) throw Error("unknown channel '" + name + "'");

@@ -14,6 +14,8 @@ class TimeSeries {
 
   /// Appends one sample; values.size() must equal channelNames().size().
   void append(double time_s, const std::vector<double>& values);
+  /// Room for `samples` samples in every column (appending up to that many then allocates nothing).
+  void reserve(std::size_t samples);
 
   std::size_t size() const { return time_.size(); }
   const std::vector<double>& time() const { return time_; }

@@ -183,6 +183,11 @@ RunResult simulate(Engine& engine, const Scenario& scenario, const IntegratorOpt
 
   std::vector<double> values, dense_values(dense_index.size());
   auto checkValues = [&](double t) {
+    // 0 x (an infinity or a NaN) is NaN, 0 x a finite value 0: one sum tells whether any is not
+    // finite; only then the loop that names the channel
+    double zero = 0.0;
+    for (double v : values) zero += 0.0 * v;
+    if (std::isfinite(zero)) return;
     for (std::size_t i = 0; i < values.size(); ++i)
       if (!std::isfinite(values[i]))
         throw Error("run diverged: channel " + names[i] + " is not finite at t = " + std::to_string(t) + " s");
@@ -197,6 +202,7 @@ RunResult simulate(Engine& engine, const Scenario& scenario, const IntegratorOpt
   recordDense(0.0, result.initial_state);
 
   const int n_out = grid.count();
+  result.series.reserve(static_cast<std::size_t>(n_out));
   int k = 0;
   auto observer = [&](double t, const Eigen::VectorXd& y) {
     engine.channels(t, y, values);
@@ -226,6 +232,8 @@ RunResult simulate(Engine& engine, const Scenario& scenario, const IntegratorOpt
       solver::AdaptiveOptions ao;
       ao.relative_tolerance = options.relative_tolerance;
       ao.absolute_tolerance = options.absolute_tolerance;
+      ao.absolute_tolerances = options.absolute_tolerances;
+      ao.error_norm_log = options.error_norm_log;
       solver::EventFunctions events;
       if (options.locate_events) {
         // the stick-slip witnesses are the last ones: left off unless asked for

@@ -12,6 +12,7 @@
 #include "scenario/Scenario.h"
 #include "sim/Engine.h"
 #include "sim/EngineSettings.h"
+#include "solver/Integrators.h"
 
 namespace railcar {
 
@@ -33,6 +34,13 @@ struct IntegratorOptions {
   /// reference, and it does not bring Simbody's friction_wedge within 0.1% at rtol 1e-5
   /// (docs/performance.md); --locate-stick-slip.
   bool locate_stick_slip = false;
+  /// dopri5's absolute tolerance per state component (the engine's stateSize() entries, in the
+  /// state's units); empty: absolute_tolerance for every component.
+  Eigen::VectorXd absolute_tolerances;
+  /// Diagnostic: when set, dopri5 counts per state component the trial steps whose error norm's
+  /// largest term is that component's (solver::ErrorNormLog; docs/performance.md "Integrator and
+  /// sample path").
+  solver::ErrorNormLog* error_norm_log = nullptr;
 };
 
 /// Called now and then with the fraction done (0..1) and the simulated time.

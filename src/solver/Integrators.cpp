@@ -35,7 +35,10 @@ double OutputGrid::at(int k) const {
 namespace {
 
 void checkFinite(const Eigen::VectorXd& y, double t) {
-  if (!y.allFinite())
+  // 0 x (an infinity or a NaN) is NaN, 0 x a finite value 0: one finite sum iff all are finite
+  double zero = 0.0;
+  for (Eigen::Index i = 0; i < y.size(); ++i) zero += 0.0 * y[i];
+  if (!std::isfinite(zero))
     throw Error("integrator: the state became non-finite at t = " + roundTripText(t) +
                 " s (the run diverged)");
 }
@@ -73,7 +76,7 @@ class LinearStep : public DenseStep {
 class DopriStep : public DenseStep {
  public:
   const Eigen::VectorXd *r1 = nullptr, *r2 = nullptr, *r3 = nullptr, *r4 = nullptr, *r5 = nullptr,
-                        *y_end = nullptr;
+                        *y_end = nullptr;   // r1: the step's start state
   double h = 0.0;   // the step the coefficients are for
   void stateAt(double t, Eigen::VectorXd& y) const override {
     if (t >= t1) {
@@ -225,15 +228,23 @@ IntegrationStats integrateDopri5(const OdeFunction& f, const Eigen::VectorXd& y0
 
   IntegrationStats stats;
   const Eigen::Index n = y0.size();
-  Eigen::VectorXd y = y0, y_new(n), k1(n), k2(n), k3(n), k4(n), k5(n), k6(n), k7(n), tmp(n), err(n);
-  Eigen::VectorXd r1(n), r2(n), r3(n), r4(n), r5(n);
+  Eigen::VectorXd y = y0, y_new(n), k1(n), k2(n), k3(n), k4(n), k5(n), k6(n), k7(n), tmp(n);
+  Eigen::VectorXd r2(n), r3(n), r4(n), r5(n);
+  const bool per_component_atol = opt.absolute_tolerances.size() > 0;
+  if (per_component_atol && opt.absolute_tolerances.size() != n)
+    throw Error("integrator: " + std::to_string(opt.absolute_tolerances.size()) +
+                " absolute tolerances for a state of " + std::to_string(n) + " components");
+  if (opt.error_norm_log) {
+    opt.error_norm_log->accepted.assign(static_cast<std::size_t>(n), 0);
+    opt.error_norm_log->rejected.assign(static_cast<std::size_t>(n), 0);
+  }
   double t = grid.t0;
   double h = opt.initial_step;
   double err_prev = 1e-4;
   observer(t, y);
   stats.t_final = t;
   DopriStep dense;
-  dense.r1 = &r1;
+  dense.r1 = &y;   // y changes only after the step's last use of its dense output
   dense.r2 = &r2;
   dense.r3 = &r3;
   dense.r4 = &r4;
@@ -251,12 +262,14 @@ IntegrationStats integrateDopri5(const OdeFunction& f, const Eigen::VectorXd& y0
   }
   int k_out = 1;
   const int n_out = grid.count();
+  // the output times as OutputGrid::at gives them, without recounting the grid per call
+  auto outputTime = [&](int k) { return k == n_out - 1 ? grid.t_end : grid.t0 + k * grid.dt; };
   double h_resume = 0.0;   // the step a cut-back trial step had, resumed after the switch
   double carry_to = 0.0;   // > t: the trial is a cut-back step, to be carried across the switch to here
   // report the output times in (t, to] from an interpolant
   auto reportOutputs = [&](double to_end, const DopriStep& step) {
-    while (k_out < n_out && grid.at(k_out) <= to_end + 1e-12) {
-      const double to = grid.at(k_out);
+    while (k_out < n_out && outputTime(k_out) <= to_end + 1e-12) {
+      const double to = outputTime(k_out);
       if (std::fabs(to - to_end) <= 1e-12) {
         tmp = *step.y_end;
       } else {
@@ -291,30 +304,32 @@ IntegrationStats integrateDopri5(const OdeFunction& f, const Eigen::VectorXd& y0
                           " evaluations reached at t = " + roundTripText(t) + " s of " + roundTripText(t_end) +
                           " s (mean step " + roundTripText((t - grid.t0) / static_cast<double>(std::max<long>(1, stats.steps))) +
                           " s; limit " + roundTripText(max_evaluations) + "): the run is too stiff");
-    tmp = y + h * a21 * k1;
+    // the stage sums, the step folded into the coefficients (one vectorized loop each, no temporaries)
+    tmp = y + (h * a21) * k1;
     f(t + c2 * h, tmp, k2);
-    tmp = y + h * (a31 * k1 + a32 * k2);
+    tmp = y + (h * a31) * k1 + (h * a32) * k2;
     f(t + c3 * h, tmp, k3);
-    tmp = y + h * (a41 * k1 + a42 * k2 + a43 * k3);
+    tmp = y + (h * a41) * k1 + (h * a42) * k2 + (h * a43) * k3;
     f(t + c4 * h, tmp, k4);
-    tmp = y + h * (a51 * k1 + a52 * k2 + a53 * k3 + a54 * k4);
+    tmp = y + (h * a51) * k1 + (h * a52) * k2 + (h * a53) * k3 + (h * a54) * k4;
     f(t + c5 * h, tmp, k5);
     // stages 6 and 7 sit at the end of the step: at a breakpoint they take the left
     // limit of the inputs, so no stage sees the other side of a discontinuity
     const double t_new = lands ? stop : t + h;
     const double t_end_stage = lands && stop < t_end ? t_new - std::min(breakpointSide(t_new), 0.5 * h) : t_new;
-    tmp = y + h * (a61 * k1 + a62 * k2 + a63 * k3 + a64 * k4 + a65 * k5);
+    tmp = y + (h * a61) * k1 + (h * a62) * k2 + (h * a63) * k3 + (h * a64) * k4 + (h * a65) * k5;
     f(t_end_stage, tmp, k6);
-    y_new = y + h * (a71 * k1 + a73 * k3 + a74 * k4 + a75 * k5 + a76 * k6);
+    y_new = y + (h * a71) * k1 + (h * a73) * k3 + (h * a74) * k4 + (h * a75) * k5 + (h * a76) * k6;
     f(t_end_stage, y_new, k7);
     stats.evaluations += 6;
-    err = h * (e1 * k1 + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6 + e7 * k7);
-    double sum = 0.0;
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const double sc = opt.absolute_tolerance +
-                        opt.relative_tolerance * std::max(std::fabs(y[i]), std::fabs(y_new[i]));
-      sum += (err[i] / sc) * (err[i] / sc);
-    }
+    // the error estimate h (e1 k1 + ... + e7 k7) over its scale atol + rtol max(|y|, |y_new|)
+    const double rtol = opt.relative_tolerance;
+    tmp = (h * e1) * k1 + (h * e3) * k3 + (h * e4) * k4 + (h * e5) * k5 + (h * e6) * k6 + (h * e7) * k7;
+    if (per_component_atol)
+      tmp.array() /= opt.absolute_tolerances.array() + rtol * y.cwiseAbs().cwiseMax(y_new.cwiseAbs()).array();
+    else
+      tmp.array() /= opt.absolute_tolerance + rtol * y.cwiseAbs().cwiseMax(y_new.cwiseAbs()).array();
+    const double sum = tmp.squaredNorm();
     const double err_norm = std::sqrt(sum / static_cast<double>(n));
     if (!std::isfinite(err_norm)) {
       // a trial stage left the region where the model is finite: retry smaller
@@ -322,12 +337,22 @@ IntegrationStats integrateDopri5(const OdeFunction& f, const Eigen::VectorXd& y0
       ++stats.rejected_steps;
       continue;
     }
-    // dense output coefficients (of the trial step: also where a switch inside it is located)
-    r1 = y;
-    r2 = y_new - y;
-    r3 = h * k1 - r2;
-    r4 = r2 - h * k7 - r3;
-    r5 = h * (d1 * k1 + d3 * k3 + d4 * k4 + d5 * k5 + d6 * k6 + d7 * k7);
+    if (opt.error_norm_log) {
+      Eigen::Index limiting = 0;
+      tmp.cwiseAbs().maxCoeff(&limiting);
+      ++(err_norm <= 1.0 ? opt.error_norm_log->accepted : opt.error_norm_log->rejected)[static_cast<std::size_t>(limiting)];
+    }
+    // dense output coefficients of the trial step (Hairer's CONTD5 with r1 = y), only where they
+    // are used: an accepted step's samples, or a switch located inside the trial
+    bool have_dense = false;
+    auto denseCoefficients = [&] {
+      if (have_dense) return;
+      r2 = y_new - y;
+      r3 = h * k1 - r2;
+      r4 = r2 - h * k7 - r3;
+      r5 = (h * d1) * k1 + (h * d3) * k3 + (h * d4) * k4 + (h * d5) * k5 + (h * d6) * k6 + (h * d7) * k7;
+      have_dense = true;
+    };
     dense.t0 = t;
     dense.t1 = t_new;
     dense.h = h;
@@ -341,6 +366,7 @@ IntegrationStats integrateDopri5(const OdeFunction& f, const Eigen::VectorXd& y0
       ++stats.witness_evaluations;
       if (anySwitched(w_old, w_new) && !(cut_back && err_norm > 1.0)) {
         // (a cut-back step that fails the error control is rejected as any step: no second cut)
+        denseCoefficients();
         const SwitchBracket s = locateSwitch(events, dense, w_old, w_new, y_tmp, w_tmp, stats.witness_evaluations);
         const double tol = events.time_tolerance;
         if (s.b >= t_new - tol) {
@@ -379,19 +405,21 @@ IntegrationStats integrateDopri5(const OdeFunction& f, const Eigen::VectorXd& y0
         // polynomial to the bracket's far end (the two lie within tol); the derivative there
         // is evaluated anew on the far side (below)
         t_acc = carry_target;
+        denseCoefficients();
         dense.t1 = t_acc;
         dense.polynomialAt(t_acc, y_tmp);
         y_new.swap(y_tmp);
       }
     }
     if (err_norm <= 1.0) {
+      denseCoefficients();
       // report every output time inside (t, t_acc]
       bool go_on = true;
       if (step_observer) go_on = step_observer(dense);
       reportOutputs(t_acc, dense);
       const bool carried = t_acc > t_new;
       t = t_acc;
-      y = y_new;
+      y.swap(y_new);   // y_new is written anew by the next trial
       checkFinite(y, t);
       if (locate) {
         if (carried) {
@@ -413,7 +441,7 @@ IntegrationStats integrateDopri5(const OdeFunction& f, const Eigen::VectorXd& y0
         ++stats.steps;
         return stats;
       }
-      k1 = k7;   // first same as last
+      k1.swap(k7);   // first same as last (k7 is written anew by the next trial)
       ++stats.steps;
       // PI step control (Hairer II.4, beta = 0.04)
       const double e = std::max(err_norm, 1e-10);

@@ -86,11 +86,22 @@ IntegrationStats integrateRK4(const OdeFunction& f, const Eigen::VectorXd& y0, c
                               double h, const std::vector<double>& breakpoints, const Observer& observer,
                               const StepObserver& step_observer = {});
 
+/// Which state components limit dopri5's steps (a diagnostic, docs/performance.md "Integrator and
+/// sample path"): per component, the trial steps whose error norm's largest term is that
+/// component's, accepted and rejected steps apart.
+struct ErrorNormLog {
+  std::vector<long> accepted, rejected;
+};
+
 struct AdaptiveOptions {
   double relative_tolerance = 1e-7;
   double absolute_tolerance = 1e-9;
+  /// Per-component absolute tolerances in the state's units (size of the state); empty:
+  /// absolute_tolerance for every component.
+  Eigen::VectorXd absolute_tolerances;
   double initial_step = 1e-4;
   double max_step = 0.0;        // 0: unlimited
+  ErrorNormLog* error_norm_log = nullptr;   // filled when set
 };
 
 /// Dormand-Prince 5(4) with PI step-size control and 4th-order dense output.

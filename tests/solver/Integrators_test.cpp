@@ -83,6 +83,61 @@ TEST(Dopri5, DoesNotStepAcrossBreakpoint) {
   EXPECT_EQ(s.rejected_steps, 0);
 }
 
+// A fast oscillator (x, v) beside a slow decay z: the oscillator's error limits every step.
+void fastAndSlow(double, const Eigen::VectorXd& y, Eigen::VectorXd& yd) {
+  const double wf = 2.0 * M_PI * 5.0;
+  yd.resize(3);
+  yd << y[1], -wf * wf * y[0], -0.1 * y[2];
+}
+Eigen::VectorXd fastAndSlowStart() { return (Eigen::VectorXd(3) << 1.0, 0.0, 1.0).finished(); }
+
+TEST(Dopri5, ErrorNormLogNamesTheLimitingComponent) {
+  AdaptiveOptions o;
+  o.relative_tolerance = 1e-8;
+  o.absolute_tolerance = 1e-10;
+  ErrorNormLog log;
+  o.error_norm_log = &log;
+  const auto s = integrateDopri5(fastAndSlow, fastAndSlowStart(), OutputGrid{0.0, 2.0, 0.1}, o, {},
+                                 [](double, const Eigen::VectorXd&) {});
+  ASSERT_EQ(log.accepted.size(), 3u);
+  EXPECT_EQ(log.accepted[0] + log.accepted[1] + log.accepted[2], s.steps);
+  EXPECT_EQ(log.rejected[0] + log.rejected[1] + log.rejected[2], s.rejected_steps);
+  EXPECT_EQ(log.accepted[2], 0);   // the slow decay never limits a step
+  EXPECT_GT(log.accepted[0] + log.accepted[1], 100);
+}
+
+TEST(Dopri5, PerComponentAbsoluteTolerances) {
+  AdaptiveOptions scalar;
+  scalar.relative_tolerance = 1e-8;
+  scalar.absolute_tolerance = 1e-10;
+  AdaptiveOptions same = scalar;
+  same.absolute_tolerances = Eigen::VectorXd::Constant(3, 1e-10);
+  std::vector<double> a, b;
+  const auto sa = integrateDopri5(fastAndSlow, fastAndSlowStart(), OutputGrid{0.0, 2.0, 0.1}, scalar, {},
+                                  [&](double, const Eigen::VectorXd& y) { a.push_back(y[0]); });
+  const auto sb = integrateDopri5(fastAndSlow, fastAndSlowStart(), OutputGrid{0.0, 2.0, 0.1}, same, {},
+                                  [&](double, const Eigen::VectorXd& y) { b.push_back(y[0]); });
+  EXPECT_EQ(a, b);   // the same tolerances given per component: the same run
+  EXPECT_EQ(sa.steps, sb.steps);
+  // the oscillator's velocity, whose scale is w = 31 times its position's, given a tolerance 31
+  // times looser (the same error in time): fewer steps
+  AdaptiveOptions scaled = same;
+  scaled.absolute_tolerances[1] = 31.4 * 1e-10;
+  scaled.relative_tolerance = 0.0;
+  AdaptiveOptions absolute = same;
+  absolute.relative_tolerance = 0.0;
+  const auto sc = integrateDopri5(fastAndSlow, fastAndSlowStart(), OutputGrid{0.0, 2.0, 0.1}, scaled, {},
+                                  [](double, const Eigen::VectorXd&) {});
+  const auto sd = integrateDopri5(fastAndSlow, fastAndSlowStart(), OutputGrid{0.0, 2.0, 0.1}, absolute, {},
+                                  [](double, const Eigen::VectorXd&) {});
+  EXPECT_LT(sc.steps, sd.steps);
+  AdaptiveOptions wrong = scalar;
+  wrong.absolute_tolerances = Eigen::VectorXd::Constant(2, 1e-10);
+  EXPECT_THROW(integrateDopri5(fastAndSlow, fastAndSlowStart(), OutputGrid{0.0, 2.0, 0.1}, wrong, {},
+                               [](double, const Eigen::VectorXd&) {}),
+               railcar::Error);
+}
+
 TEST(Dopri5, DivergingRunThrowsInsteadOfReturningNaN) {
   auto f = [](double, const Eigen::VectorXd& y, Eigen::VectorXd& yd) {
     yd.resize(1);
