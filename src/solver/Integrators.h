@@ -88,7 +88,8 @@ IntegrationStats integrateRK4(const OdeFunction& f, const Eigen::VectorXd& y0, c
 
 /// Which state components limit dopri5's steps (a diagnostic, docs/performance.md "Integrator and
 /// sample path"): per component, the trial steps whose error norm's largest term is that
-/// component's, accepted and rejected steps apart.
+/// component's: those that pass the error test (accepted, or then cut back to a located switch)
+/// and the rejected ones apart.
 struct ErrorNormLog {
   std::vector<long> accepted, rejected;
 };

@@ -3,8 +3,8 @@
 // 17.5 mph 15 s, bounce 60 mph 3 s, viscous damping, the engine's default rtol and event
 // location) and error norm ("scalar": atol = rtol/100 for every component, the default;
 // "velocity_atol": the velocities' atol rtol x 10 in/s (rad/s for the angles' rates), the rest as
-// the default), counters: evaluations_per_simulated_s, velocity_limited_share (accepted steps
-// whose error norm's largest term is a velocity's), bolster_vertical_rate_limited_share (of them
+// the default), counters: evaluations_per_simulated_s, velocity_limited_share (trial steps that
+// passed the error test whose error norm's largest term is a velocity's), bolster_vertical_rate_limited_share (of them
 // the two bolsters' vertical velocities), and worst_peak_deviation: the largest deviation over
 // all channels of the channel's maximum or minimum over the output samples from a reference run
 // at rtol 1e-10, relative to the channel's largest magnitude there (channels below 1e-6 left out:
@@ -68,7 +68,8 @@ void step_limits(benchmark::State& state, const std::string& engine_name, const 
     r = run(io);
     benchmark::DoNotOptimize(r.series.size());
   }
-  long velocity = 0, bolster_vertical = 0;
+  long velocity = 0, bolster_vertical = 0, passed = 0;
+  for (long c : log.accepted) passed += c;
   for (int i = n; i < 2 * n; ++i) {
     velocity += log.accepted[static_cast<std::size_t>(i)];
     if (names[static_cast<std::size_t>(i - n)].rfind("bolster_", 0) == 0 &&
@@ -86,7 +87,7 @@ void step_limits(benchmark::State& state, const std::string& engine_name, const 
     worst = std::max(worst, std::max(std::fabs(ref.hi[i] - got.hi[i]), std::fabs(ref.lo[i] - got.lo[i])) / scale);
   }
   const double T = scenario.duration_s;
-  const double steps = static_cast<double>(std::max<long>(1, r.steps));
+  const double steps = static_cast<double>(std::max<long>(1, passed));   // trials that passed the error test
   state.counters["evaluations_per_simulated_s"] = static_cast<double>(r.evaluations) / T;
   state.counters["steps_per_simulated_s"] = static_cast<double>(r.steps) / T;
   state.counters["velocity_limited_share"] = static_cast<double>(velocity) / steps;
