@@ -234,6 +234,11 @@ IntegrationStats integrateDopri5(const OdeFunction& f, const Eigen::VectorXd& y0
   if (per_component_atol && opt.absolute_tolerances.size() != n)
     throw Error("integrator: " + std::to_string(opt.absolute_tolerances.size()) +
                 " absolute tolerances for a state of " + std::to_string(n) + " components");
+  for (Eigen::Index i = 0; per_component_atol && i < n; ++i)
+    if (!(std::isfinite(opt.absolute_tolerances[i]) && opt.absolute_tolerances[i] > 0.0))
+      // a zero one would divide by zero where the component passes through 0
+      throw Error("integrator: the absolute tolerance of state component " + std::to_string(i) + " is " +
+                  roundTripText(opt.absolute_tolerances[i]) + "; expected a finite value > 0");
   if (opt.error_norm_log) {
     opt.error_norm_log->accepted.assign(static_cast<std::size_t>(n), 0);
     opt.error_norm_log->rejected.assign(static_cast<std::size_t>(n), 0);

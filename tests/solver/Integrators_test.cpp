@@ -136,6 +136,15 @@ TEST(Dopri5, PerComponentAbsoluteTolerances) {
   EXPECT_THROW(integrateDopri5(fastAndSlow, fastAndSlowStart(), OutputGrid{0.0, 2.0, 0.1}, wrong, {},
                                [](double, const Eigen::VectorXd&) {}),
                railcar::Error);
+  AdaptiveOptions zero = same;
+  zero.absolute_tolerances[2] = 0.0;
+  try {
+    integrateDopri5(fastAndSlow, fastAndSlowStart(), OutputGrid{0.0, 2.0, 0.1}, zero, {},
+                    [](double, const Eigen::VectorXd&) {});
+    ADD_FAILURE() << "a zero absolute tolerance was accepted";
+  } catch (const railcar::Error& e) {
+    EXPECT_STREQ(e.what(), "integrator: the absolute tolerance of state component 2 is 0; expected a finite value > 0");
+  }
 }
 
 TEST(Dopri5, DivergingRunThrowsInsteadOfReturningNaN) {
