@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/AllFinite.h"
 #include "core/Error.h"
 #include "core/PaperCoordinates.h"
 #include "model/EquilibriumHints.h"
@@ -409,7 +410,7 @@ void ClosedFormModel::derivative(double t, const Eigen::VectorXd& y, Eigen::Vect
   ydot[2 * kN] = ev.dissipated_power_in_lb_per_s;
   ydot[2 * kN + 1] = ev.input_power_in_lb_per_s;
   for (int i = 0; i < wedges_.count(); ++i) ydot[2 * kN + 2 + i] = ev.zdot[i];
-  if (!((ydot.array() * 0.0).sum() == 0.0))   // all finite (a sum of zeros; inf or NaN make it NaN)
+  if (!allFinite(ydot.data(), static_cast<std::size_t>(ydot.size())))
     throw Error("closedform: the state derivative is not finite at t = " + std::to_string(t) +
                 " s (the run diverged)");
 }

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/AllFinite.h"
 #include "core/Error.h"
 #include "core/Units.h"
 #include "core/NumberText.h"
@@ -183,11 +184,7 @@ RunResult simulate(Engine& engine, const Scenario& scenario, const IntegratorOpt
 
   std::vector<double> values, dense_values(dense_index.size());
   auto checkValues = [&](double t) {
-    // 0 x (an infinity or a NaN) is NaN, 0 x a finite value 0: one sum tells whether any is not
-    // finite; only then the loop that names the channel
-    double zero = 0.0;
-    for (double v : values) zero += 0.0 * v;
-    if (std::isfinite(zero)) return;
+    if (allFinite(values.data(), values.size())) return;   // only then the loop that names it
     for (std::size_t i = 0; i < values.size(); ++i)
       if (!std::isfinite(values[i]))
         throw Error("run diverged: channel " + names[i] + " is not finite at t = " + std::to_string(t) + " s");

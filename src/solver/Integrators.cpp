@@ -5,6 +5,7 @@
 #include <limits>
 #include <string>
 
+#include "core/AllFinite.h"
 #include "core/Error.h"
 #include "core/NumberText.h"
 
@@ -35,10 +36,7 @@ double OutputGrid::at(int k) const {
 namespace {
 
 void checkFinite(const Eigen::VectorXd& y, double t) {
-  // 0 x (an infinity or a NaN) is NaN, 0 x a finite value 0: one finite sum iff all are finite
-  double zero = 0.0;
-  for (Eigen::Index i = 0; i < y.size(); ++i) zero += 0.0 * y[i];
-  if (!std::isfinite(zero))
+  if (!allFinite(y.data(), static_cast<std::size_t>(y.size())))
     throw Error("integrator: the state became non-finite at t = " + roundTripText(t) +
                 " s (the run diverged)");
 }
